@@ -51,10 +51,14 @@ class BinaryTest : public ::testing::Test {
 
   // Runs build/bin/<binary> with `arguments` (a shell word list).
   CommandResult RunBinary(const std::string& binary, const std::string& arguments) const {
+    return RunShell(std::string(NEUROACTION_BIN_DIR) + "/" + binary + " " + arguments);
+  }
+
+  // Runs a shell command line, capturing its stdout and stderr.
+  CommandResult RunShell(const std::string& command_line) const {
     const std::string out = Path(".stdout");
     const std::string err = Path(".stderr");
-    const std::string command =
-        std::string(NEUROACTION_BIN_DIR) + "/" + binary + " " + arguments + " >" + out + " 2>" + err;
+    const std::string command = "{ " + command_line + " ; } >" + out + " 2>" + err;
     const int status = std::system(command.c_str());
     CommandResult result;
     result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

@@ -1,0 +1,4 @@
+# Deployment tests: they run the real tools (kubectl, podman, Slurm) against the
+# files in deploy/ and skip, saying why, where a tool cannot run.
+neuroaction_test(deploy_k8s_test SOURCES k8s_manifests_test.cc LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(deploy_k8s_test PRIVATE NEUROACTION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
