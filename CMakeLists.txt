@@ -55,6 +55,7 @@ add_subdirectory(proto)
 add_subdirectory(common)
 add_subdirectory(coordinator)
 add_subdirectory(worker)
+add_subdirectory(tools)
 
 if(NEUROACTION_BUILD_TESTS)
   find_package(GTest REQUIRED)

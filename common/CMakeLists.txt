@@ -1,14 +1,15 @@
-# One folder per layer; dependencies point downwards in this list order:
-# highway (simulator, std + Eigen only), metrics, moea, policy, problem, cli.
+# The libraries, one folder per layer; a folder only includes folders above
+# it in this list:
+#   io, random, metrics, policy   (ground floor: std, Eigen, abseil)
+#   highway (simulator: std, Eigen, random), moea (metrics, proto messages)
+#   problem (highway, policy), scenario (highway), render (highway)
+#   problem/local (the episode runner and thread-pool evaluator)
 add_subdirectory(io)
 add_subdirectory(random)
-add_subdirectory(highway)
-add_subdirectory(scenario)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
-  add_subdirectory(render)
-endif()
 add_subdirectory(metrics)
-add_subdirectory(moea)
 add_subdirectory(policy)
+add_subdirectory(highway)
+add_subdirectory(moea)
+add_subdirectory(scenario)
+add_subdirectory(render)
 add_subdirectory(problem)
-add_subdirectory(cli)

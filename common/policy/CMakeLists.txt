@@ -18,11 +18,3 @@ target_link_libraries(neuroaction_policy
   PUBLIC Eigen3::Eigen absl::status absl::statusor absl::strings
   PRIVATE nlohmann_json::nlohmann_json)
 
-if(NEUROACTION_BUILD_BENCHMARKS)
-  find_package(benchmark QUIET)
-  if(benchmark_FOUND)
-    add_executable(neuroaction_policy_benchmark policy_benchmark.cc)
-    neuroaction_strict(neuroaction_policy_benchmark)
-    target_link_libraries(neuroaction_policy_benchmark PRIVATE neuroaction_policy benchmark::benchmark)
-  endif()
-endif()

@@ -11,6 +11,3 @@ target_include_directories(neuroaction_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(neuroaction_render PUBLIC neuroaction_highway PkgConfig::CAIRO
   absl::status absl::statusor absl::strings absl::str_format)
 
-add_executable(neuroaction_render_demo render_demo_main.cc)
-neuroaction_strict(neuroaction_render_demo)
-target_link_libraries(neuroaction_render_demo PRIVATE neuroaction_render absl::strings)

@@ -18,3 +18,12 @@ target_link_libraries(bench_moea PRIVATE neuroaction_moea neuroaction_metrics ab
 add_executable(bench_experiment bench_experiment.cc)
 neuroaction_strict(bench_experiment)
 target_link_libraries(bench_experiment PRIVATE neuroaction_coordinator neuroaction_problem spdlog::spdlog)
+
+
+# Policy forward pass and encoding (Google Benchmark).
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(bench_policy policy_benchmark.cc)
+  neuroaction_strict(bench_policy)
+  target_link_libraries(bench_policy PRIVATE neuroaction_policy benchmark::benchmark)
+endif()

@@ -1,11 +1,19 @@
-# One GoogleTest binary per *_test.cc in this folder (others add their own
-# files here without editing this list).
-file(GLOB NEUROACTION_MOEA_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
-
-foreach(test_source ${NEUROACTION_MOEA_TESTS})
-  get_filename_component(test_name ${test_source} NAME_WE)
-  neuroaction_test(moea_${test_name} SOURCES ${test_source} LIBS neuroaction_moea neuroaction_metrics)
-  if(test_name STREQUAL "cli_test" AND TARGET moea_${test_name} AND TARGET neuroaction)
-    add_dependencies(moea_${test_name} neuroaction)
-  endif()
+# One GoogleTest binary per test file.
+set(NEUROACTION_MOEA_TESTS
+  cli_test
+  front_quality_test
+  hype_test
+  moead_test
+  moeadd_test
+  nsga2_test
+  nsga2_zdt_hypervolume_test
+  nsga3_test
+  problems_test
+  reference_directions_test
+  save_restore_test
+  variation_test
+)
+foreach(test_name ${NEUROACTION_MOEA_TESTS})
+  neuroaction_test(moea_${test_name} SOURCES ${test_name}.cc LIBS neuroaction_moea neuroaction_metrics)
 endforeach()
+add_dependencies(moea_cli_test neuroaction)

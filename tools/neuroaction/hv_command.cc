@@ -18,8 +18,8 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_split.h"
 #include "absl/strings/string_view.h"
-#include "common/cli/commands.h"
-#include "common/cli/flags.h"
+#include "tools/neuroaction/commands.h"
+#include "tools/neuroaction/flags.h"
 #include "common/io/file.h"
 #include "common/metrics/hypervolume.h"
 

@@ -9,7 +9,7 @@
 #include "absl/flags/usage_config.h"
 #include "absl/strings/match.h"
 #include "absl/strings/string_view.h"
-#include "common/cli/commands.h"
+#include "tools/neuroaction/commands.h"
 
 namespace {
 
@@ -28,8 +28,8 @@ constexpr char kUsage[] =
 
 }  // namespace
 
-// Every flag of this tool is defined in common/cli/flags.cc; --help lists them.
-bool IsToolFlagFile(absl::string_view filename) { return absl::StrContains(filename, "common/cli/flags.cc"); }
+// Every flag of this tool is defined in tools/neuroaction/flags.cc; --help lists them.
+bool IsToolFlagFile(absl::string_view filename) { return absl::StrContains(filename, "tools/neuroaction/flags.cc"); }
 
 int main(int argc, char** argv) {
   absl::SetProgramUsageMessage(kUsage);

@@ -1,4 +1,4 @@
-#include "common/cli/flags.h"
+#include "tools/neuroaction/flags.h"
 
 #include "absl/flags/flag.h"
 
