@@ -11,7 +11,7 @@
 #include "Eigen/Core"
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
-#include "coordinator/experiment_pb.h"
+#include "proto/experiment.pb.h"
 #include "common/problem/problem_spec.h"
 #include "nlohmann/json.hpp"
 

@@ -4,7 +4,7 @@
 #include <utility>
 
 #include "absl/strings/str_cat.h"
-#include "common/moea/moea_state_pb.h"
+#include "proto/moea_state.pb.h"
 #include "common/moea/state.h"
 #include "common/policy/bounds.h"
 #include "common/policy/initialization.h"

@@ -11,7 +11,7 @@
 #include "Eigen/Core"
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
-#include "common/moea/moea_state_pb.h"
+#include "proto/moea_state.pb.h"
 
 namespace neuroaction::moea {
 

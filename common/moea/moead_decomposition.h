@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "Eigen/Core"
-#include "common/moea/moea_state_pb.h"
+#include "proto/moea_state.pb.h"
 #include "absl/status/statusor.h"
 
 namespace neuroaction::moea {

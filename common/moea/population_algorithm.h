@@ -15,7 +15,7 @@
 #include "absl/status/statusor.h"
 #include "common/moea/algorithm.h"
 #include "common/moea/rng.h"
-#include "common/moea/moea_state_pb.h"
+#include "proto/moea_state.pb.h"
 
 namespace neuroaction::moea {
 
