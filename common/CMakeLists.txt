@@ -4,6 +4,7 @@
 #   highway (simulator: std, Eigen, random), moea (metrics, proto messages)
 #   problem (highway, policy), scenario (highway), render (highway)
 #   problem/local (the episode runner and thread-pool evaluator)
+#   baseline (problem, policy, highway, moea's Das-Dennis weights): MORL-PG
 add_subdirectory(io)
 add_subdirectory(random)
 add_subdirectory(metrics)
@@ -13,3 +14,4 @@ add_subdirectory(moea)
 add_subdirectory(scenario)
 add_subdirectory(render)
 add_subdirectory(problem)
+add_subdirectory(baseline)

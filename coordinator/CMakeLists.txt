@@ -8,11 +8,12 @@ add_library(neuroaction_coordinator
   generation_loop.cc
   experiment_run.cc
   experiment_output.cc
+  morl_pg_run.cc
 )
 neuroaction_strict(neuroaction_coordinator)
 target_include_directories(neuroaction_coordinator PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(neuroaction_coordinator
-  PUBLIC neuroaction_problem neuroaction_moea neuroaction_proto_messages neuroaction_metrics nlohmann_json::nlohmann_json
+  PUBLIC neuroaction_problem neuroaction_baseline neuroaction_moea neuroaction_proto_messages neuroaction_metrics nlohmann_json::nlohmann_json
     absl::status absl::statusor
   PRIVATE neuroaction_policy neuroaction_scenario neuroaction_io absl::strings spdlog::spdlog)
 

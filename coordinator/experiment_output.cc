@@ -47,7 +47,8 @@ std::string FrontCsv(const ExperimentResult& result) {
 
 }  // namespace
 
-nlohmann::ordered_json SummaryJson(const ExperimentSettings& settings, const ExperimentResult& result) {
+nlohmann::ordered_json SummaryJson(const ExperimentSettings& settings, const ExperimentResult& result,
+                                   const nlohmann::ordered_json& baseline) {
   nlohmann::ordered_json names = nlohmann::ordered_json::array();
   for (std::string_view name : problem::kObjectiveNames) names.push_back(std::string(name));
   nlohmann::ordered_json front_train = nlohmann::ordered_json::array();
@@ -61,6 +62,7 @@ nlohmann::ordered_json SummaryJson(const ExperimentSettings& settings, const Exp
       {"algorithm", settings.algorithm},
       {"seed", settings.seed},
       {"evaluations", result.evaluations},
+      {"training_episodes", result.training_episodes},
       {"generations", result.generations},
       {"population", result.population},
       {"objective_names", names},
@@ -72,11 +74,12 @@ nlohmann::ordered_json SummaryJson(const ExperimentSettings& settings, const Exp
       {"wall_seconds", result.wall_seconds},
       {"config", nlohmann::ordered_json(ConfigToJson(ResolvedConfig(settings)))},
   };
+  if (!baseline.is_null()) summary["baseline"] = baseline;
   return summary;
 }
 
 absl::Status WriteExperimentOutput(const ExperimentSettings& settings, const ExperimentResult& result,
-                                   const std::string& directory) {
+                                   const std::string& directory, const nlohmann::ordered_json& baseline) {
   const std::filesystem::path root(directory);
   const std::filesystem::path policies = root / "policies";
   std::error_code error;
@@ -103,7 +106,7 @@ absl::Status WriteExperimentOutput(const ExperimentSettings& settings, const Exp
   if (absl::Status s = io::WriteFile((root / "generations.csv").string(), GenerationsCsv(result)); !s.ok()) return s;
   if (absl::Status s = io::WriteFile((root / "front.csv").string(), FrontCsv(result)); !s.ok()) return s;
   // summary.json last: its presence means the directory is complete.
-  return io::WriteFile((root / "summary.json").string(), SummaryJson(settings, result).dump(2) + "\n");
+  return io::WriteFile((root / "summary.json").string(), SummaryJson(settings, result, baseline).dump(2) + "\n");
 }
 
 }  // namespace neuroaction::coordinator

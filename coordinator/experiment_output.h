@@ -1,8 +1,9 @@
 // The output directory of a run, a contract for downstream scripts:
-//   summary.json      {"algorithm", "seed", "evaluations", "generations",
-//                      "population", "objective_names", "reference_point",
-//                      "hv_train", "hv_test", "front_train", "front_test",
-//                      "wall_seconds", "config"}
+//   summary.json      {"algorithm", "seed", "evaluations", "training_episodes",
+//                      "generations", "population", "objective_names",
+//                      "reference_point", "hv_train", "hv_test", "front_train",
+//                      "front_test", "wall_seconds", "config"} and, for a
+//                      baseline run, "baseline" (its own settings)
 //   generations.csv   generation,evaluations,hv,front_size,seconds,episode_seeds
 //   front.csv         id,train_speed,train_right_lane,train_collision,
 //                     test_speed,test_right_lane,test_collision
@@ -21,11 +22,14 @@
 
 namespace neuroaction::coordinator {
 
-// The summary.json document.
-nlohmann::ordered_json SummaryJson(const ExperimentSettings& settings, const ExperimentResult& result);
+// The summary.json document; `baseline`, unless null, is written last under
+// "baseline".
+nlohmann::ordered_json SummaryJson(const ExperimentSettings& settings, const ExperimentResult& result,
+                                   const nlohmann::ordered_json& baseline = nullptr);
 
 // Creates `directory` if needed and writes every file above (each atomically).
 absl::Status WriteExperimentOutput(const ExperimentSettings& settings, const ExperimentResult& result,
-                                   const std::string& directory);
+                                   const std::string& directory,
+                                   const nlohmann::ordered_json& baseline = nullptr);
 
 }  // namespace neuroaction::coordinator

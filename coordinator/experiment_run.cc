@@ -9,6 +9,32 @@
 
 namespace neuroaction::coordinator {
 
+absl::Status ScoreFront(const ExperimentSettings& settings, const Front& front, problem::Evaluator& evaluator,
+                        ExperimentResult& result) {
+  result.test_seeds = problem::TestSeeds(settings.seed, settings.test_seeds);
+  spdlog::info("re-evaluating {} front policies on {} test seeds", front.rows.size(), result.test_seeds.size());
+  absl::StatusOr<problem::BatchEvaluation> test = evaluator.Evaluate(front.decisions, result.test_seeds);
+  if (!test.ok()) return test.status();
+
+  for (Eigen::Index i = 0; i < front.decisions.rows(); ++i) {
+    FrontPolicy member;
+    member.id = static_cast<int>(i);
+    member.decision = front.decisions.row(i).transpose();
+    member.train_objectives = front.objectives.row(i).transpose();
+    member.test_objectives = test->objectives.row(i).transpose();
+    result.front.push_back(std::move(member));
+  }
+  absl::StatusOr<double> hv_train = FrontHypervolume(front.objectives, settings.reference_point);
+  if (!hv_train.ok()) return hv_train.status();
+  // Some test vectors may dominate others; hypervolume ignores dominated points,
+  // so this is the HV of their non-dominated subset.
+  absl::StatusOr<double> hv_test = FrontHypervolume(test->objectives, settings.reference_point);
+  if (!hv_test.ok()) return hv_test.status();
+  result.hv_train = *hv_train;
+  result.hv_test = *hv_test;
+  return absl::OkStatus();
+}
+
 absl::StatusOr<ExperimentResult> RunExperiment(const ExperimentSettings& settings, problem::Evaluator& evaluator) {
   const auto start = std::chrono::steady_clock::now();
   absl::StatusOr<std::unique_ptr<GenerationLoop>> loop = GenerationLoop::Create(settings, evaluator);
@@ -33,30 +59,11 @@ absl::StatusOr<ExperimentResult> RunExperiment(const ExperimentSettings& setting
   result.history = (*loop)->history();
   result.generations = (*loop)->completed_generations();
   result.evaluations = result.history.empty() ? 0 : result.history.back().evaluations;
+  result.training_episodes = result.evaluations * settings.episodes_per_evaluation;
   absl::StatusOr<Front> front = (*loop)->CurrentFront();
   if (!front.ok()) return front.status();
 
-  result.test_seeds = problem::TestSeeds(settings.seed, settings.test_seeds);
-  spdlog::info("re-evaluating {} front policies on {} test seeds", front->rows.size(), result.test_seeds.size());
-  absl::StatusOr<problem::BatchEvaluation> test = evaluator.Evaluate(front->decisions, result.test_seeds);
-  if (!test.ok()) return test.status();
-
-  for (Eigen::Index i = 0; i < front->decisions.rows(); ++i) {
-    FrontPolicy member;
-    member.id = static_cast<int>(i);
-    member.decision = front->decisions.row(i).transpose();
-    member.train_objectives = front->objectives.row(i).transpose();
-    member.test_objectives = test->objectives.row(i).transpose();
-    result.front.push_back(std::move(member));
-  }
-  absl::StatusOr<double> hv_train = FrontHypervolume(front->objectives, settings.reference_point);
-  if (!hv_train.ok()) return hv_train.status();
-  // Some test vectors may dominate others; hypervolume ignores dominated points,
-  // so this is the HV of their non-dominated subset.
-  absl::StatusOr<double> hv_test = FrontHypervolume(test->objectives, settings.reference_point);
-  if (!hv_test.ok()) return hv_test.status();
-  result.hv_train = *hv_train;
-  result.hv_test = *hv_test;
+  if (absl::Status s = ScoreFront(settings, *front, evaluator, result); !s.ok()) return s;
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   spdlog::info("done in {:.2f} s: front {} policies, hv_train {:.6g}, hv_test {:.6g}", result.wall_seconds,
                result.front.size(), result.hv_train, result.hv_test);

@@ -10,6 +10,7 @@
 #include "absl/status/statusor.h"
 #include "common/problem/evaluator.h"
 #include "coordinator/experiment_config.h"
+#include "coordinator/front.h"
 #include "coordinator/generation_loop.h"
 
 namespace neuroaction::coordinator {
@@ -24,6 +25,9 @@ struct FrontPolicy {
 struct ExperimentResult {
   int population = 0;  // actually used
   int64_t evaluations = 0;  // performed
+  // Episodes driven on training seeds: evaluations x episodes_per_evaluation
+  // for a MOEA; the sample cost that equal-cost comparisons hold fixed.
+  int64_t training_episodes = 0;
   int64_t generations = 0;
   double hv_train = 0;  // HV of the front's training objectives
   double hv_test = 0;   // HV of the same policies' test objectives
@@ -34,6 +38,13 @@ struct ExperimentResult {
 };
 
 // `evaluator` must evaluate settings.problem.
+// The reporting step every run ends with: result.front (the members of
+// `front` in order, with their training objectives) re-evaluated through
+// `evaluator` on TestSeeds(settings.seed, settings.test_seeds), and
+// result.test_seeds, hv_train and hv_test.
+absl::Status ScoreFront(const ExperimentSettings& settings, const Front& front, problem::Evaluator& evaluator,
+                        ExperimentResult& result);
+
 absl::StatusOr<ExperimentResult> RunExperiment(const ExperimentSettings& settings, problem::Evaluator& evaluator);
 
 }  // namespace neuroaction::coordinator

@@ -21,6 +21,7 @@ function(neuroaction_test name)
   endif()
 endfunction()
 
+add_subdirectory(baseline)
 add_subdirectory(benchmarks)
 add_subdirectory(cli)
 add_subdirectory(coordinator)

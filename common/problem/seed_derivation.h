@@ -32,6 +32,9 @@ enum class SeedStream : uint64_t {
   kAlgorithm = 4,
   // Stochastic action selection inside one episode, keyed by the episode seed.
   kActionSampling = 5,
+  // The MORL-PG baseline's draws (common/baseline/morl_pg.h): a = the weight
+  // vector's index, b = 0 for its initial policy, 1 for its action sampling.
+  kPolicyGradient = 6,
 };
 
 inline constexpr uint64_t kTestSeedBit = uint64_t{1} << 31;

@@ -62,10 +62,11 @@ TEST_F(CoordinatorBinaryTest, OutputDirectoryFollowsTheDocumentedContract) {
   std::sort(keys.begin(), keys.end());
   EXPECT_EQ(keys, (std::vector<std::string>{"algorithm", "config", "evaluations", "front_test", "front_train",
                                             "generations", "hv_test", "hv_train", "objective_names", "population",
-                                            "reference_point", "seed", "wall_seconds"}));
+                                            "reference_point", "seed", "training_episodes", "wall_seconds"}));
   EXPECT_EQ(summary["algorithm"], "nsga2");
   EXPECT_EQ(summary["seed"], 3);
   EXPECT_EQ(summary["evaluations"], 40);
+  EXPECT_EQ(summary["training_episodes"], 80);  // 40 evaluations x 2 episodes
   EXPECT_EQ(summary["generations"], 4);
   EXPECT_EQ(summary["population"], 10);
   EXPECT_EQ(summary["objective_names"], (nlohmann::json{"speed", "right_lane", "collision"}));

@@ -1,0 +1,4 @@
+neuroaction_test(baseline_policy_gradient_test SOURCES policy_gradient_test.cc LIBS neuroaction_baseline)
+neuroaction_test(baseline_adam_test SOURCES adam_test.cc LIBS neuroaction_baseline)
+neuroaction_test(baseline_reinforce_test SOURCES reinforce_test.cc LIBS neuroaction_baseline)
+neuroaction_test(baseline_morl_pg_test SOURCES morl_pg_test.cc LIBS neuroaction_baseline)
