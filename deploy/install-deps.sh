@@ -2,6 +2,8 @@
 # Installs every build and test dependency of NeuroAction from Debian 12's apt
 # registry. Idempotent: packages already present are skipped, so running it on
 # every build costs only a dpkg query.
+#   bash deploy/install-deps.sh               # build, test and deployment tools
+#   bash deploy/install-deps.sh --build-only  # what compiling needs (deploy/Dockerfile's build stage)
 set -euo pipefail
 
 packages=(
@@ -10,15 +12,19 @@ packages=(
   libeigen3-dev libabsl-dev libspdlog-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libcairo2-dev nlohmann-json3-dev zlib1g-dev
-  # deploy/: containers (podman with runc and netavark; netavark needs
-  # iptables), the offline base image, Slurm, the Kubernetes schema check.
-  podman podman-compose runc netavark aardvark-dns iptables debootstrap
-  slurmctld slurmd slurm-client munge
-  python3-kubernetes
 )
-# `kubectl kustomize` renders deploy/k8s; any kubectl will do, Debian's
-# kubernetes-client when there is none (it conflicts with other kubectl packages).
-if ! command -v kubectl >/dev/null 2>&1; then packages+=(kubernetes-client); fi
+if [ "${1:-}" != --build-only ]; then
+  packages+=(
+    # deploy/: containers (podman with runc and netavark; netavark needs
+    # iptables), the offline base image, Slurm, the Kubernetes schema check.
+    podman podman-compose runc netavark aardvark-dns iptables debootstrap
+    slurmctld slurmd slurm-client munge
+    python3-kubernetes
+  )
+  # `kubectl kustomize` renders deploy/k8s; any kubectl will do, Debian's
+  # kubernetes-client when there is none (it conflicts with other kubectl packages).
+  if ! command -v kubectl >/dev/null 2>&1; then packages+=(kubernetes-client); fi
+fi
 
 missing=()
 for pkg in "${packages[@]}"; do
