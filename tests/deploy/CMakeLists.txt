@@ -1,20 +1,17 @@
 # Deployment tests: they run the real tools (kubectl, podman, Slurm) against the
-# files in deploy/ and skip, saying why, where a tool cannot run.
-neuroaction_test(deploy_k8s_test SOURCES k8s_manifests_test.cc LIBS nlohmann_json::nlohmann_json)
-target_compile_definitions(deploy_k8s_test PRIVATE NEUROACTION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-neuroaction_test(deploy_slurm_test SOURCES slurm_test.cc LIBS nlohmann_json::nlohmann_json)
-target_compile_definitions(deploy_slurm_test PRIVATE NEUROACTION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-foreach(binary neuroaction-coordinator neuroaction-worker)
-  if(TARGET ${binary})
-    add_dependencies(deploy_slurm_test ${binary})
-  endif()
-endforeach()
+# files in deploy/ and the service binaries, and skip, saying why, where a tool
+# cannot run. Each receives the source tree's path (deploy/ lives there).
+function(deploy_test name source)
+  neuroaction_test(${name} SOURCES ${source} LIBS nlohmann_json::nlohmann_json)
+  target_compile_definitions(${name} PRIVATE NEUROACTION_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ${ARGN})
+  foreach(binary neuroaction-coordinator neuroaction-worker neuroaction-status)
+    if(TARGET ${binary})
+      add_dependencies(${name} ${binary})
+    endif()
+  endforeach()
+endfunction()
+
+deploy_test(deploy_k8s_test k8s_manifests_test.cc)
+deploy_test(deploy_slurm_test slurm_test.cc)
 # The podman state (containers.conf, the cached base image tarball) lives in the build tree.
-neuroaction_test(deploy_container_test SOURCES container_test.cc LIBS nlohmann_json::nlohmann_json)
-target_compile_definitions(deploy_container_test PRIVATE NEUROACTION_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  NEUROACTION_PODMAN_STATE_DIR="${CMAKE_BINARY_DIR}/podman")
-foreach(binary neuroaction-coordinator neuroaction-worker)
-  if(TARGET ${binary})
-    add_dependencies(deploy_container_test ${binary})
-  endif()
-endforeach()
+deploy_test(deploy_container_test container_test.cc NEUROACTION_PODMAN_STATE_DIR="${CMAKE_BINARY_DIR}/podman")

@@ -7,6 +7,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <string>
 
@@ -38,6 +39,21 @@ inline void ExpectSameResult(const std::filesystem::path& deployed, const std::f
     const std::string policy = "policies/" + std::to_string(i) + ".safetensors";
     EXPECT_EQ(ReadText(deployed / policy), ReadText(embedded / policy)) << policy;
   }
+}
+
+// Why this build cannot run the distributed topology (a worker binary and a
+// coordinator with --workers), or "" when it can.
+inline std::string DistributedModeMissing() {
+  const std::filesystem::path bin = NEUROACTION_BIN_DIR;
+  if (!std::filesystem::exists(bin / "neuroaction-worker")) return "build/bin/neuroaction-worker is not built";
+  std::string help;
+  if (FILE* pipe = ::popen((bin / "neuroaction-coordinator").string().append(" --helpfull 2>&1").c_str(), "r")) {
+    char buffer[4096];
+    for (size_t n; (n = std::fread(buffer, 1, sizeof(buffer), pipe)) > 0;) help.append(buffer, n);
+    ::pclose(pipe);
+  }
+  if (help.find("--workers (") == std::string::npos) return "neuroaction-coordinator has no --workers flag yet";
+  return "";
 }
 
 // True when a TCP listener could bind 127.0.0.1:port right now.

@@ -31,8 +31,8 @@ class SlurmTest : public neuroaction::testing::BinaryTest {
         GTEST_SKIP() << tool << " is not installed (deploy/install-deps.sh installs Slurm and munge)";
       }
     }
-    if (!fs::exists(fs::path(NEUROACTION_BIN_DIR) / "neuroaction-worker")) {
-      GTEST_SKIP() << "build/bin/neuroaction-worker is not built";
+    if (const std::string missing = neuroaction::testing::DistributedModeMissing(); !missing.empty()) {
+      GTEST_SKIP() << missing;
     }
     const int daemon_ports = neuroaction::testing::FreePortRange(2);
     ASSERT_NE(daemon_ports, 0) << "no two free ports for slurmctld and slurmd";
