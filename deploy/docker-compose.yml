@@ -22,10 +22,11 @@ services:
     command: ["neuroaction-worker", "--listen", "0.0.0.0:50051", "--threads", "${NEUROACTION_WORKER_THREADS:-1}"]
     deploy:
       replicas: 3
-    # The string form (a shell command): podman-compose 1.0.3 mangles the list
-    # form for every replica after the first.
+    # The standard gRPC health service; the string form (a shell command)
+    # because podman-compose 1.0.3 mangles the list form for every replica
+    # after the first.
     healthcheck:
-      test: "bash -c 'exec 3<>/dev/tcp/127.0.0.1/50051'"
+      test: "neuroaction-health 127.0.0.1:50051"
       interval: 5s
       timeout: 2s
       retries: 3
@@ -44,7 +45,7 @@ services:
     ports:
       - "127.0.0.1:${NEUROACTION_STATUS_PORT:-50050}:50050"
     healthcheck:
-      test: "bash -c 'exec 3<>/dev/tcp/127.0.0.1/50050'"
+      test: "neuroaction-health 127.0.0.1:50050"
       interval: 5s
       timeout: 2s
       retries: 3

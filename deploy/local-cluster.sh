@@ -24,7 +24,7 @@ bin=${NEUROACTION_BIN:-$(cd "$(dirname "$0")/.." && pwd)/build/bin}
 port=${NEUROACTION_PORT:-50051}
 status_port=${NEUROACTION_STATUS_PORT:-50050}
 threads=${NEUROACTION_WORKER_THREADS:-$(( $(nproc) / workers > 0 ? $(nproc) / workers : 1 ))}
-for binary in neuroaction-worker neuroaction-coordinator; do
+for binary in neuroaction-worker neuroaction-coordinator neuroaction-health; do
   [ -x "$bin/$binary" ] || { echo "$0: $bin/$binary not found (build it, or set NEUROACTION_BIN)" >&2; exit 1; }
 done
 
@@ -51,17 +51,18 @@ for ((i = 0; i < workers; i++)); do
   addresses+=("$address")
   echo "local-cluster: worker $i (pid $!) at $address, $threads threads" >&2
 done
-# Each worker accepts connections before the coordinator starts (or has died, say on a busy port).
+# Each worker serves (its gRPC health service says so) before the coordinator
+# starts, or has died, say on a busy port.
 for ((i = 0; i < workers; i++)); do
   for _ in $(seq 100); do
     if ! kill -0 "${pids[i]}" 2>/dev/null; then
       echo "$0: worker $i (${addresses[i]}) exited at start" >&2
       exit 1
     fi
-    if (exec 3<>"/dev/tcp/127.0.0.1/$((port + i))") 2>/dev/null; then continue 2; fi
+    if "$bin/neuroaction-health" --timeout 1s "${addresses[i]}" >/dev/null 2>&1; then continue 2; fi
     sleep 0.1
   done
-  echo "$0: worker $i does not accept connections on ${addresses[i]} after 10 s" >&2
+  echo "$0: worker $i does not serve on ${addresses[i]} after 10 s" >&2
   exit 1
 done
 

@@ -1,1 +1,2 @@
 add_subdirectory(neuroaction)
+add_subdirectory(neuroaction-health)

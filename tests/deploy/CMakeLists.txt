@@ -4,13 +4,16 @@
 function(deploy_test name source)
   neuroaction_test(${name} SOURCES ${source} LIBS nlohmann_json::nlohmann_json)
   target_compile_definitions(${name} PRIVATE NEUROACTION_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ${ARGN})
-  foreach(binary neuroaction-coordinator neuroaction-worker neuroaction-status)
+  foreach(binary neuroaction-coordinator neuroaction-worker neuroaction-status neuroaction-health)
     if(TARGET ${binary})
       add_dependencies(${name} ${binary})
     endif()
   endforeach()
 endfunction()
 
+deploy_test(deploy_health_check_test health_check_test.cc)
+target_link_libraries(deploy_health_check_test PRIVATE gRPC::grpc++)
+add_dependencies(deploy_health_check_test neuroaction-health)
 deploy_test(deploy_k8s_test k8s_manifests_test.cc)
 deploy_test(deploy_slurm_test slurm_test.cc)
 # The podman state (containers.conf, the cached base image tarball) lives in the build tree.

@@ -39,7 +39,7 @@ class ContainerTest : public neuroaction::testing::BinaryTest {
     // The image: the runtime stage with this build's binaries, stripped.
     const fs::path prebuilt = Path("prebuilt");
     fs::create_directories(prebuilt);
-    for (const char* binary : {"neuroaction-coordinator", "neuroaction-worker", "neuroaction-status"}) {
+    for (const char* binary : {"neuroaction-coordinator", "neuroaction-worker", "neuroaction-status", "neuroaction-health"}) {
       const fs::path built = fs::path(NEUROACTION_BIN_DIR) / binary;
       if (!fs::exists(built)) continue;
       ASSERT_EQ(RunShell("strip -o " + (prebuilt / binary).string() + " " + built.string()).exit_code, 0) << binary;
