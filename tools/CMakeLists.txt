@@ -1,2 +1,3 @@
 add_subdirectory(neuroaction)
 add_subdirectory(neuroaction-health)
+add_subdirectory(neuroaction-status)

@@ -2,3 +2,4 @@ neuroaction_test(cli_highway_test SOURCES highway_cli_test.cc LIBS neuroaction_i
 if(TARGET cli_highway_test AND TARGET neuroaction)
   add_dependencies(cli_highway_test neuroaction)
 endif()
+neuroaction_test(cli_status_report_test SOURCES status_report_test.cc LIBS neuroaction_status_report)

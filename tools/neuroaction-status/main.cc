@@ -1,0 +1,83 @@
+// neuroaction-status: asks a running coordinator how its run is doing.
+//
+//   neuroaction-status --coordinator HOST:PORT [--json] [--watch SECONDS]
+//
+// Prints a table (or, with --json, one JSON object per query on one line);
+// --watch asks again every SECONDS until the run has finished or failed.
+#include <chrono>
+#include <cstdio>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "absl/flags/flag.h"
+#include "absl/flags/usage_config.h"
+#include "absl/flags/parse.h"
+#include "absl/flags/usage.h"
+#include "absl/strings/match.h"
+#include "absl/strings/str_cat.h"
+#include "absl/strings/string_view.h"
+#include "grpcpp/grpcpp.h"
+#include "proto/v1/coordinator.grpc.pb.h"
+#include "tools/neuroaction-status/status_report.h"
+
+ABSL_FLAG(std::string, coordinator, "", "The coordinator's --listen address, HOST:PORT; required");
+ABSL_FLAG(bool, json, false, "Print one JSON object per query (the fields of README.md, Status JSON)");
+ABSL_FLAG(double, watch, 0, "Query again every SECONDS until the run has finished or failed; 0 = once");
+ABSL_FLAG(double, timeout, 5, "Seconds to wait for each answer");
+
+namespace {
+
+// --help lists the flags of this file.
+bool IsStatusFlagFile(absl::string_view filename) {
+  return absl::StrContains(filename, "tools/neuroaction-status/main.cc");
+}
+
+int Usage(const std::string& message) {
+  std::fprintf(stderr, "neuroaction-status: %s (see --help)\n", message.c_str());
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  absl::FlagsUsageConfig usage_config;
+  usage_config.contains_help_flags = IsStatusFlagFile;
+  usage_config.contains_helpshort_flags = IsStatusFlagFile;
+  absl::SetFlagsUsageConfig(usage_config);
+  absl::SetProgramUsageMessage(
+      "Shows the status of a running NeuroAction experiment.\n"
+      "  neuroaction-status --coordinator HOST:PORT [--json] [--watch SECONDS]");
+  const std::vector<char*> positional = absl::ParseCommandLine(argc, argv);
+  if (positional.size() > 1) return Usage(absl::StrCat("unexpected argument '", positional[1], "'"));
+  const std::string address = absl::GetFlag(FLAGS_coordinator);
+  const double watch = absl::GetFlag(FLAGS_watch);
+  const double timeout = absl::GetFlag(FLAGS_timeout);
+  if (address.empty()) return Usage("--coordinator is required (the coordinator's --listen HOST:PORT)");
+  if (!(watch >= 0)) return Usage(absl::StrCat("--watch = ", watch, ": expected seconds >= 0"));
+  if (!(timeout > 0)) return Usage(absl::StrCat("--timeout = ", timeout, ": expected seconds > 0"));
+
+  auto stub = neuroaction::v1::Coordinator::NewStub(grpc::CreateChannel(address, grpc::InsecureChannelCredentials()));
+  for (bool first = true;; first = false) {
+    grpc::ClientContext context;
+    context.set_deadline(std::chrono::system_clock::now() +
+                         std::chrono::duration_cast<std::chrono::system_clock::duration>(
+                             std::chrono::duration<double>(timeout)));
+    neuroaction::v1::RunStatus status;
+    const grpc::Status rpc = stub->GetStatus(&context, neuroaction::v1::StatusRequest(), &status);
+    if (!rpc.ok()) {
+      std::fprintf(stderr, "neuroaction-status: %s coordinator at %s: %s\n", first ? "cannot reach the" : "lost the",
+                   address.c_str(), rpc.error_message().c_str());
+      return 1;
+    }
+    if (absl::GetFlag(FLAGS_json)) {
+      std::printf("%s\n", neuroaction::status::StatusJson(status).dump().c_str());
+    } else {
+      if (!first) std::printf("\n");
+      std::printf("%s", neuroaction::status::StatusTable(status).c_str());
+    }
+    std::fflush(stdout);
+    if (watch <= 0 || status.state() == "finished" || status.state() == "failed") return 0;
+    std::this_thread::sleep_for(std::chrono::duration<double>(watch));
+  }
+}
