@@ -13,7 +13,7 @@ absl::Status ScoreFront(const ExperimentSettings& settings, const Front& front, 
                         ExperimentResult& result) {
   result.test_seeds = problem::TestSeeds(settings.seed, settings.test_seeds);
   spdlog::info("re-evaluating {} front policies on {} test seeds", front.rows.size(), result.test_seeds.size());
-  absl::StatusOr<problem::BatchEvaluation> test = evaluator.Evaluate(front.decisions, result.test_seeds);
+  absl::StatusOr<problem::BatchEvaluation> test = evaluator.Evaluate(front.decisions, result.test_seeds, {});
   if (!test.ok()) return test.status();
 
   for (Eigen::Index i = 0; i < front.decisions.rows(); ++i) {

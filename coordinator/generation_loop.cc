@@ -80,7 +80,7 @@ absl::StatusOr<GenerationRecord> GenerationLoop::RunGeneration() {
 
   absl::StatusOr<moea::DecisionMatrix> batch = algorithm_->Ask();
   if (!batch.ok()) return batch.status();
-  absl::StatusOr<problem::BatchEvaluation> evaluated = evaluator_.Evaluate(*batch, record.episode_seeds);
+  absl::StatusOr<problem::BatchEvaluation> evaluated = evaluator_.Evaluate(*batch, record.episode_seeds, {});
   if (!evaluated.ok()) {
     return absl::Status(evaluated.status().code(), absl::StrCat("generation ", record.generation, ": ",
                                                                 evaluated.status().message()));

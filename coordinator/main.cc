@@ -17,7 +17,7 @@
 #include "absl/flags/usage.h"
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
-#include "common/problem/local_evaluator.h"
+#include "common/problem/local/local_evaluator.h"
 #include "coordinator/experiment_config.h"
 #include "coordinator/experiment_output.h"
 #include "coordinator/experiment_run.h"

@@ -100,7 +100,7 @@ absl::StatusOr<MorlPgRun> RunMorlPg(const ExperimentSettings& settings, const ba
   const int64_t scoring_generation = run.budget.updates + 1;
   std::vector<uint64_t> scoring_seeds =
       problem::TrainingSeeds(settings.seed, scoring_generation, settings.episodes_per_evaluation);
-  absl::StatusOr<problem::BatchEvaluation> scores = evaluator.Evaluate(parameters, scoring_seeds);
+  absl::StatusOr<problem::BatchEvaluation> scores = evaluator.Evaluate(parameters, scoring_seeds, {});
   if (!scores.ok()) return scores.status();
   absl::StatusOr<Front> front = ExtractFront(parameters, scores->objectives);
   if (!front.ok()) return front.status();

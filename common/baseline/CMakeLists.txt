@@ -10,5 +10,5 @@ add_library(neuroaction_baseline
 neuroaction_strict(neuroaction_baseline)
 target_include_directories(neuroaction_baseline PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(neuroaction_baseline
-  PUBLIC neuroaction_problem neuroaction_policy neuroaction_highway Eigen3::Eigen absl::status absl::statusor
+  PUBLIC neuroaction_problem_local neuroaction_policy neuroaction_highway Eigen3::Eigen absl::status absl::statusor
   PRIVATE neuroaction_moea neuroaction_metrics absl::strings)

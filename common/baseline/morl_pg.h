@@ -35,7 +35,7 @@
 #include "common/baseline/reinforce.h"
 #include "common/highway/env.h"
 #include "common/problem/problem_spec.h"
-#include "common/problem/thread_pool.h"
+#include "common/problem/local/thread_pool.h"
 
 namespace neuroaction::baseline {
 

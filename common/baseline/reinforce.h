@@ -31,7 +31,7 @@
 #include "common/baseline/policy_gradient.h"
 #include "common/highway/env.h"
 #include "common/policy/mlp_policy.h"
-#include "common/problem/policy_evaluation.h"
+#include "common/problem/local/policy_evaluation.h"
 #include "common/problem/problem_spec.h"
 
 namespace neuroaction::baseline {

@@ -12,12 +12,14 @@
 #pragma once
 
 #include <array>
+#include <span>
 #include <string>
 #include <string_view>
 
 #include "Eigen/Core"
 #include "absl/status/statusor.h"
 #include "common/highway/config.h"
+#include "common/problem/episode_outcome.h"
 
 namespace neuroaction::problem {
 
@@ -40,5 +42,12 @@ Eigen::Vector3d ObjectiveWeights(ObjectiveScaling scaling, const highway::EnvCon
 // point: (0, 0, w_c), i.e. (0, 0, 1) for raw scaling. A policy that never
 // gains speed or right-lane reward, or crashes in every episode, adds no volume.
 Eigen::Vector3d DefaultReferencePoint(ObjectiveScaling scaling, const highway::EnvConfig& env);
+
+// The objective vector of a set of episodes (at least one). Summation order
+// (so that an independent rollout can reproduce the values exactly): each
+// episode's component sums are added in the given (seed) order starting from
+// 0.0, the totals divided by E, multiplied by the weight, and subtracted from
+// 0.0 for speed and right_lane (a zero sum gives +0, not -0).
+Eigen::Vector3d ObjectivesFromEpisodes(std::span<const EpisodeOutcome> episodes, const Eigen::Vector3d& weights);
 
 }  // namespace neuroaction::problem

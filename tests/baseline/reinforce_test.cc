@@ -8,7 +8,7 @@
 #include "common/policy/encoding.h"
 #include "common/policy/initialization.h"
 #include "common/problem/objectives.h"
-#include "common/problem/policy_evaluation.h"
+#include "common/problem/local/policy_evaluation.h"
 #include "common/problem/problem_spec.h"
 #include "common/problem/seed_derivation.h"
 #include "gtest/gtest.h"

@@ -17,7 +17,7 @@ target_link_libraries(bench_moea PRIVATE neuroaction_moea neuroaction_metrics ab
 # The paper's one-machine experiment on 1 and 2 threads (docs/benchmarks.md, "Experiment (one machine)").
 add_executable(bench_experiment bench_experiment.cc)
 neuroaction_strict(bench_experiment)
-target_link_libraries(bench_experiment PRIVATE neuroaction_coordinator neuroaction_problem spdlog::spdlog)
+target_link_libraries(bench_experiment PRIVATE neuroaction_coordinator neuroaction_problem_local spdlog::spdlog)
 
 
 # Policy forward pass and encoding (Google Benchmark).

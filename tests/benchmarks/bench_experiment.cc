@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "common/problem/local_evaluator.h"
+#include "common/problem/local/local_evaluator.h"
 #include "coordinator/experiment_config.h"
 #include "coordinator/experiment_run.h"
 #include "spdlog/spdlog.h"

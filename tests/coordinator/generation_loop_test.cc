@@ -5,7 +5,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "common/policy/layout.h"
-#include "common/problem/local_evaluator.h"
+#include "common/problem/local/local_evaluator.h"
 #include "common/problem/seed_derivation.h"
 #include "coordinator/experiment_config.h"
 #include "coordinator/experiment_run.h"
@@ -90,9 +90,9 @@ TEST(GenerationLoopTest, ShortRunImprovesOnTheInitialPopulation) {
   // The same comparison on seeds neither set was trained on.
   const std::vector<uint64_t> held_out = problem::TestSeeds(settings.seed, settings.test_seeds);
   const double hv_initial =
-      FrontHypervolume(evaluator->Evaluate(initial, held_out)->objectives, settings.reference_point).value();
+      FrontHypervolume(evaluator->Evaluate(initial, held_out, {})->objectives, settings.reference_point).value();
   const double hv_final =
-      FrontHypervolume(evaluator->Evaluate(front.decisions, held_out)->objectives, settings.reference_point).value();
+      FrontHypervolume(evaluator->Evaluate(front.decisions, held_out, {})->objectives, settings.reference_point).value();
   EXPECT_GT(hv_final, hv_initial);
 }
 

@@ -1,3 +1,5 @@
 neuroaction_test(problem_seed_derivation_test SOURCES seed_derivation_test.cc LIBS neuroaction_problem)
-neuroaction_test(problem_policy_evaluation_test SOURCES policy_evaluation_test.cc LIBS neuroaction_problem)
-neuroaction_test(problem_local_evaluator_test SOURCES local_evaluator_test.cc LIBS neuroaction_problem)
+neuroaction_test(problem_policy_evaluation_test SOURCES policy_evaluation_test.cc LIBS neuroaction_problem_local)
+neuroaction_test(problem_thread_pool_test SOURCES thread_pool_test.cc LIBS neuroaction_problem_local)
+# The evaluator conformance suite (evaluator_conformance.h) on LocalEvaluator.
+neuroaction_test(problem_local_evaluator_test SOURCES local_evaluator_test.cc LIBS neuroaction_problem_local)

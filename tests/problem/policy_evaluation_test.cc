@@ -1,4 +1,4 @@
-#include "common/problem/policy_evaluation.h"
+#include "common/problem/local/policy_evaluation.h"
 
 #include <cmath>
 #include <cstdint>

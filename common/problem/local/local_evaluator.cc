@@ -1,4 +1,4 @@
-#include "common/problem/local_evaluator.h"
+#include "common/problem/local/local_evaluator.h"
 
 #include <optional>
 #include <utility>
@@ -6,6 +6,7 @@
 #include "absl/strings/str_cat.h"
 #include "common/policy/encoding.h"
 #include "common/policy/mlp_policy.h"
+#include "common/problem/local/policy_evaluation.h"
 
 namespace neuroaction::problem {
 
@@ -23,7 +24,8 @@ LocalEvaluator::LocalEvaluator(const ProblemSpec& spec, int threads) : spec_(spe
 }
 
 absl::StatusOr<BatchEvaluation> LocalEvaluator::Evaluate(const Eigen::MatrixXd& decisions,
-                                                         std::span<const uint64_t> seeds) {
+                                                         std::span<const uint64_t> seeds,
+                                                         const BatchOptions& options) {
   if (seeds.empty()) return absl::InvalidArgumentError("Evaluate: no episode seeds, expected at least one");
   const int64_t dimension = policy::ParameterCount(spec_.architecture);
   if (decisions.rows() > 0 && decisions.cols() != dimension) {
@@ -59,11 +61,11 @@ absl::StatusOr<BatchEvaluation> LocalEvaluator::Evaluate(const Eigen::MatrixXd& 
 
   BatchEvaluation batch;
   batch.objectives.resize(rows, kObjectiveCount);
-  batch.episodes.resize(static_cast<size_t>(rows));
   const Eigen::Vector3d weights = ObjectiveWeights(spec_.scaling, spec_.env);
+  std::vector<EpisodeOutcome> episodes;
+  episodes.reserve(static_cast<size_t>(episodes_per_row));
   for (int64_t i = 0; i < rows; ++i) {
-    std::vector<EpisodeOutcome>& episodes = batch.episodes[static_cast<size_t>(i)];
-    episodes.reserve(static_cast<size_t>(episodes_per_row));
+    episodes.clear();
     for (int64_t j = 0; j < episodes_per_row; ++j) {
       const absl::StatusOr<EpisodeOutcome>& outcome = *outcomes[static_cast<size_t>(i * episodes_per_row + j)];
       if (!outcome.ok()) {
@@ -74,6 +76,7 @@ absl::StatusOr<BatchEvaluation> LocalEvaluator::Evaluate(const Eigen::MatrixXd& 
       episodes.push_back(*outcome);
     }
     batch.objectives.row(i) = ObjectivesFromEpisodes(episodes, weights).transpose();
+    if (options.include_episodes) batch.episodes.push_back(episodes);
   }
   return batch;
 }

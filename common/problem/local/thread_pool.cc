@@ -1,4 +1,4 @@
-#include "common/problem/thread_pool.h"
+#include "common/problem/local/thread_pool.h"
 
 namespace neuroaction::problem {
 

@@ -1,4 +1,4 @@
-#include "common/problem/policy_evaluation.h"
+#include "common/problem/local/policy_evaluation.h"
 
 #include <random>
 #include <string>
@@ -38,21 +38,6 @@ absl::StatusOr<EpisodeOutcome> RunEpisode(const policy::MlpPolicy& policy, highw
     }
     observation = step.observation;
   }
-}
-
-Eigen::Vector3d ObjectivesFromEpisodes(std::span<const EpisodeOutcome> episodes, const Eigen::Vector3d& weights) {
-  double speed = 0.0;
-  double right_lane = 0.0;
-  double collision = 0.0;
-  for (const EpisodeOutcome& episode : episodes) {
-    speed += episode.high_speed;
-    right_lane += episode.right_lane;
-    collision += episode.collision;
-  }
-  const double count = static_cast<double>(episodes.size());
-  // 0.0 - x rather than -x: a zero sum gives +0, which prints as 0, not -0.
-  return Eigen::Vector3d(0.0 - weights[0] * (speed / count), 0.0 - weights[1] * (right_lane / count),
-                         weights[2] * (collision / count));
 }
 
 absl::StatusOr<PolicyEvaluation> EvaluatePolicy(const ProblemSpec& spec, std::span<const double> decision_vector,

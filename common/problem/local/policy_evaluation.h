@@ -19,25 +19,11 @@
 #include "absl/status/statusor.h"
 #include "common/highway/env.h"
 #include "common/policy/mlp_policy.h"
+#include "common/problem/episode_outcome.h"
+#include "common/problem/objectives.h"
 #include "common/problem/problem_spec.h"
 
 namespace neuroaction::problem {
-
-// One rollout: Reset(seed), then Step(action) until terminated or truncated
-// (highway-v0: a crash, or `duration` = 40 policy steps).
-struct EpisodeOutcome {
-  uint64_t seed = 0;
-  int steps = 0;
-  // Undiscounted sums over the episode of info["rewards"].
-  double high_speed = 0;
-  double right_lane = 0;
-  double collision = 0;
-  double on_road = 0;
-  // Undiscounted return of highway-env's scalar reward (for comparisons).
-  double reward = 0;
-  bool crashed = false;    // ended by a collision
-  bool truncated = false;  // ended by the time limit
-};
 
 struct PolicyEvaluation {
   Eigen::Vector3d objectives;  // names: kObjectiveNames
@@ -48,10 +34,6 @@ struct PolicyEvaluation {
 // policy was built for). Reusing one Env across episodes avoids reallocating.
 absl::StatusOr<EpisodeOutcome> RunEpisode(const policy::MlpPolicy& policy, highway::Env& env, uint64_t seed,
                                           bool stochastic_actions);
-
-// The objective vector of a set of episodes (at least one), in the order
-// documented above.
-Eigen::Vector3d ObjectivesFromEpisodes(std::span<const EpisodeOutcome> episodes, const Eigen::Vector3d& weights);
 
 // Decodes `decision_vector` with SB3's layout for spec.architecture and
 // evaluates it on `seeds` (at least one). InvalidArgument for a vector of the

@@ -11,7 +11,7 @@
 #include "absl/status/statusor.h"
 #include "common/highway/env.h"
 #include "common/problem/evaluator.h"
-#include "common/problem/thread_pool.h"
+#include "common/problem/local/thread_pool.h"
 
 namespace neuroaction::problem {
 
@@ -23,8 +23,8 @@ class LocalEvaluator final : public Evaluator {
   const ProblemSpec& spec() const override { return spec_; }
   int threads() const { return pool_.size(); }
 
-  absl::StatusOr<BatchEvaluation> Evaluate(const Eigen::MatrixXd& decisions,
-                                           std::span<const uint64_t> seeds) override;
+  absl::StatusOr<BatchEvaluation> Evaluate(const Eigen::MatrixXd& decisions, std::span<const uint64_t> seeds,
+                                           const BatchOptions& options) override;
 
  private:
   LocalEvaluator(const ProblemSpec& spec, int threads);
