@@ -5,4 +5,4 @@ neuroaction_test(coordinator_binary_test SOURCES coordinator_binary_test.cc LIBS
 if(TARGET neuroaction-coordinator)
   add_dependencies(coordinator_binary_test neuroaction-coordinator)
 endif()
-neuroaction_test(coordinator_morl_pg_run_test SOURCES morl_pg_run_test.cc LIBS neuroaction_coordinator neuroaction_io neuroaction_policy)
+neuroaction_test(coordinator_morl_pg_run_test SOURCES morl_pg_run_test.cc LIBS neuroaction_coordinator neuroaction_problem_local neuroaction_io neuroaction_policy)

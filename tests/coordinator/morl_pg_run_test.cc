@@ -6,8 +6,8 @@
 
 #include "common/io/file.h"
 #include "common/policy/policy_file.h"
-#include "common/problem/local_evaluator.h"
-#include "common/problem/policy_evaluation.h"
+#include "common/problem/local/local_evaluator.h"
+#include "common/problem/local/policy_evaluation.h"
 #include "common/problem/seed_derivation.h"
 #include "coordinator/experiment_config.h"
 #include "coordinator/experiment_output.h"
