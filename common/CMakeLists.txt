@@ -5,6 +5,7 @@
 #   problem (highway, policy), scenario (highway), render (highway)
 #   problem/local (the episode runner and thread-pool evaluator)
 #   baseline (problem, policy, highway, moea's Das-Dennis weights): MORL-PG
+#   wire (neuroaction.v1 messages <-> problem types)
 add_subdirectory(io)
 add_subdirectory(random)
 add_subdirectory(metrics)
@@ -15,3 +16,4 @@ add_subdirectory(scenario)
 add_subdirectory(render)
 add_subdirectory(problem)
 add_subdirectory(baseline)
+add_subdirectory(wire)

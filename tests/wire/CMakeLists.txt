@@ -1,0 +1,3 @@
+neuroaction_test(wire_test
+  SOURCES problem_spec_proto_test.cc decision_encoding_test.cc candidate_proto_test.cc request_validation_test.cc
+  LIBS neuroaction_wire neuroaction_problem_local)
