@@ -9,6 +9,8 @@ add_library(neuroaction_coordinator
   experiment_run.cc
   experiment_output.cc
   morl_pg_run.cc
+  suite_config.cc
+  experiment_suite.cc
 )
 neuroaction_strict(neuroaction_coordinator)
 target_include_directories(neuroaction_coordinator PUBLIC ${PROJECT_SOURCE_DIR})

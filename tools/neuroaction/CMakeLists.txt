@@ -7,10 +7,11 @@ add_executable(neuroaction
   moea_command.cc
   hv_command.cc
   stats_command.cc
+  experiment_command.cc
 )
 neuroaction_strict(neuroaction)
 target_include_directories(neuroaction PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(neuroaction PRIVATE
-  neuroaction_scenario neuroaction_render neuroaction_moea neuroaction_metrics neuroaction_io
+  neuroaction_coordinator neuroaction_problem_local neuroaction_scenario neuroaction_render neuroaction_moea neuroaction_metrics neuroaction_io
   absl::flags absl::flags_parse absl::flags_usage absl::strings absl::status absl::statusor spdlog::spdlog
   nlohmann_json::nlohmann_json Threads::Threads)

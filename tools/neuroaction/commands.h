@@ -12,5 +12,6 @@ int RunHighwayCommand(const std::vector<std::string>& args);
 int RunMoeaCommand(const std::vector<std::string>& args);
 int RunHvCommand(const std::vector<std::string>& args);
 int RunStatsCommand(const std::vector<std::string>& args);
+int RunExperimentCommand(const std::vector<std::string>& args);
 
 }  // namespace neuroaction::cli

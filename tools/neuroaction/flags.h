@@ -33,6 +33,10 @@ ABSL_DECLARE_FLAG(int, generations);
 // hv
 ABSL_DECLARE_FLAG(std::string, ref);
 
+// experiment
+ABSL_DECLARE_FLAG(std::string, suite);
+ABSL_DECLARE_FLAG(int, local_workers);
+
 // stats
 ABSL_DECLARE_FLAG(std::string, a);
 ABSL_DECLARE_FLAG(std::string, b);

@@ -24,7 +24,8 @@ constexpr char kUsage[] =
     "  moea solve --problem P [--objectives M] [--variables N] --algorithm A --population P\n"
     "             --generations G --seed S --out FRONT.csv\n"
     "  hv --ref r1,r2,... FILE.csv\n"
-    "  stats --a FILE --b FILE\n";
+    "  stats --a FILE --b FILE\n"
+    "  experiment --suite paper|smoke|large|FILE.json --out DIR [--local-workers N]\n";
 
 }  // namespace
 
@@ -37,7 +38,18 @@ int main(int argc, char** argv) {
   usage_config.contains_help_flags = IsToolFlagFile;
   usage_config.contains_helpshort_flags = IsToolFlagFile;
   absl::SetFlagsUsageConfig(usage_config);
-  std::vector<char*> positional = absl::ParseCommandLine(argc, argv);
+  // absl spells flags with underscores; accept the documented --local-workers too.
+  std::vector<std::string> arguments(argv, argv + argc);
+  for (std::string& argument : arguments) {
+    for (const std::string prefix : {"--local-workers", "-local-workers"}) {
+      if (argument == prefix || argument.rfind(prefix + "=", 0) == 0) {
+        argument.replace(argument.find("local-workers"), 13, "local_workers");
+      }
+    }
+  }
+  std::vector<char*> pointers;
+  for (std::string& argument : arguments) pointers.push_back(argument.data());
+  std::vector<char*> positional = absl::ParseCommandLine(static_cast<int>(pointers.size()), pointers.data());
   if (positional.size() < 2) {
     std::fputs(kUsage, stderr);
     return 2;
@@ -48,6 +60,7 @@ int main(int argc, char** argv) {
   if (command == "moea") return neuroaction::cli::RunMoeaCommand(rest);
   if (command == "hv") return neuroaction::cli::RunHvCommand(rest);
   if (command == "stats") return neuroaction::cli::RunStatsCommand(rest);
+  if (command == "experiment") return neuroaction::cli::RunExperimentCommand(rest);
   std::fprintf(stderr, "neuroaction: unknown subcommand '%s'\n\n%s", command.c_str(), kUsage);
   return 2;
 }

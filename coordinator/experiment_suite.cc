@@ -1,0 +1,178 @@
+#include "coordinator/experiment_suite.h"
+
+#include <chrono>
+#include <filesystem>
+#include <optional>
+#include <system_error>
+#include <utility>
+
+#include "absl/strings/str_cat.h"
+#include "common/io/file.h"
+#include "coordinator/experiment_output.h"
+#include "coordinator/experiment_run.h"
+#include "coordinator/morl_pg_run.h"
+
+namespace neuroaction::coordinator {
+namespace {
+
+// A summary.json's text parsed, or nullopt when the run is not complete.
+absl::StatusOr<std::optional<nlohmann::json>> CompletedSummary(const std::filesystem::path& run_directory) {
+  const std::filesystem::path path = run_directory / "summary.json";
+  std::error_code error;
+  if (!std::filesystem::exists(path, error)) return std::optional<nlohmann::json>();
+  absl::StatusOr<std::string> text = io::ReadFile(path.string());
+  if (!text.ok()) return text.status();
+  nlohmann::json summary = nlohmann::json::parse(*text, nullptr, /*allow_exceptions=*/false);
+  if (summary.is_discarded() || !summary.is_object()) {
+    return absl::FailedPreconditionError(absl::StrCat(path.string(), " is not a JSON object; delete the run directory to redo it"));
+  }
+  return std::optional<nlohmann::json>(std::move(summary));
+}
+
+// The part of a summary that identifies what was run.
+absl::Status CheckSameRun(const nlohmann::json& summary, const ExperimentSettings& settings,
+                          const nlohmann::json* baseline_settings, const std::filesystem::path& run_directory) {
+  bool same = summary.contains("config") && summary["config"] == nlohmann::json(ConfigToJson(ResolvedConfig(settings)));
+  if (same && baseline_settings != nullptr) {
+    same = summary.contains("baseline") && summary["baseline"].is_object();
+    for (const auto& [key, value] : baseline_settings->items()) {
+      same = same && summary["baseline"].contains(key) && summary["baseline"][key] == value;
+    }
+  }
+  if (same) return absl::OkStatus();
+  return absl::FailedPreconditionError(
+      absl::StrCat(run_directory.string(), " holds a complete run with other settings than this suite's; use another ",
+                   "output directory or delete that run"));
+}
+
+SuiteProgress Completed(const nlohmann::json& summary) {
+  SuiteProgress progress;
+  if (summary.contains("hv_train") && summary["hv_train"].is_number()) progress.hv_train = summary["hv_train"];
+  if (summary.contains("hv_test") && summary["hv_test"].is_number()) progress.hv_test = summary["hv_test"];
+  if (summary.contains("front_train") && summary["front_train"].is_array()) {
+    progress.front_size = static_cast<int>(summary["front_train"].size());
+  }
+  return progress;
+}
+
+absl::Status CheckSuiteFile(const Suite& suite, const std::filesystem::path& directory) {
+  const std::filesystem::path path = directory / "suite.json";
+  const nlohmann::ordered_json resolved = ResolvedSuiteJson(suite);
+  absl::StatusOr<std::optional<nlohmann::json>> existing = [&]() -> absl::StatusOr<std::optional<nlohmann::json>> {
+    std::error_code error;
+    if (!std::filesystem::exists(path, error)) return std::optional<nlohmann::json>();
+    absl::StatusOr<std::string> text = io::ReadFile(path.string());
+    if (!text.ok()) return text.status();
+    return std::optional<nlohmann::json>(nlohmann::json::parse(*text, nullptr, /*allow_exceptions=*/false));
+  }();
+  if (!existing.ok()) return existing.status();
+  if (existing->has_value() && **existing != nlohmann::json(resolved)) {
+    return absl::FailedPreconditionError(absl::StrCat(path.string(), " describes another suite than '", suite.name,
+                                                      "'; use another output directory"));
+  }
+  return io::WriteFile(path.string(), resolved.dump(2) + "\n");
+}
+
+// What a run leaves to be written.
+struct RunOutcome {
+  ExperimentResult result;
+  nlohmann::ordered_json baseline;  // summary.json's "baseline" block, null for a MOEA run
+};
+
+}  // namespace
+
+std::string SuiteRunDirectory(const SuiteAlgorithm& algorithm, int run) {
+  return absl::StrCat("runs/", algorithm.name, "/seed-", run);
+}
+
+std::string SuiteBaselineDirectory(int run) { return absl::StrCat("baseline/", baseline::kMorlPgName, "/seed-", run); }
+
+absl::Status RunSuite(const Suite& suite, const std::string& directory, const SuiteOptions& options) {
+  if (!options.make_evaluator) return absl::InvalidArgumentError("RunSuite: no evaluator factory");
+  const auto start = std::chrono::steady_clock::now();
+  const std::filesystem::path root(directory);
+  std::error_code error;
+  std::filesystem::create_directories(root, error);
+  if (error) return absl::InternalError(absl::StrCat("cannot create ", root.string(), ": ", error.message()));
+  if (absl::Status s = CheckSuiteFile(suite, root); !s.ok()) return s;
+
+  const int per_round = static_cast<int>(suite.algorithms.size()) + (suite.baseline ? 1 : 0);
+  const int total = suite.runs * per_round;
+  int finished = 0;
+  int executed = 0;
+  double executed_seconds = 0.0;
+  auto report = [&](SuiteProgress progress, const std::string& run) {
+    progress.finished = ++finished;
+    progress.total = total;
+    progress.run = run;
+    progress.elapsed_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (!progress.skipped) {
+      ++executed;
+      executed_seconds += progress.run_seconds;
+    }
+    progress.eta_seconds = executed > 0 ? (total - finished) * executed_seconds / executed : 0.0;
+    if (options.on_progress) options.on_progress(progress);
+  };
+
+  // One run: skipped when complete with the same settings, else executed
+  // through a fresh evaluator and written.
+  using Execute = std::function<absl::StatusOr<RunOutcome>(problem::Evaluator&)>;
+  auto run_one = [&](const std::string& run, const ExperimentSettings& settings,
+                     const nlohmann::json* baseline_settings, const Execute& execute) -> absl::Status {
+    absl::StatusOr<std::optional<nlohmann::json>> summary = CompletedSummary(root / run);
+    if (!summary.ok()) return summary.status();
+    if (summary->has_value()) {
+      if (absl::Status s = CheckSameRun(**summary, settings, baseline_settings, root / run); !s.ok()) return s;
+      SuiteProgress progress = Completed(**summary);
+      progress.skipped = true;
+      report(progress, run);
+      return absl::OkStatus();
+    }
+    absl::StatusOr<std::unique_ptr<problem::Evaluator>> evaluator = options.make_evaluator(settings.problem);
+    if (!evaluator.ok()) return evaluator.status();
+    absl::StatusOr<RunOutcome> outcome = execute(**evaluator);
+    if (!outcome.ok()) return absl::Status(outcome.status().code(), absl::StrCat(run, ": ", outcome.status().message()));
+    if (absl::Status s = WriteExperimentOutput(settings, outcome->result, (root / run).string(), outcome->baseline);
+        !s.ok()) {
+      return s;
+    }
+    SuiteProgress progress;
+    progress.hv_train = outcome->result.hv_train;
+    progress.hv_test = outcome->result.hv_test;
+    progress.front_size = static_cast<int>(outcome->result.front.size());
+    progress.run_seconds = outcome->result.wall_seconds;
+    report(progress, run);
+    return absl::OkStatus();
+  };
+
+  for (int k = 0; k < suite.runs; ++k) {
+    for (const SuiteAlgorithm& algorithm : suite.algorithms) {
+      const ExperimentSettings settings = ForRun(algorithm.settings, suite, k);
+      absl::Status status =
+          run_one(SuiteRunDirectory(algorithm, k), settings, nullptr,
+                  [&](problem::Evaluator& evaluator) -> absl::StatusOr<RunOutcome> {
+                    absl::StatusOr<ExperimentResult> result = RunExperiment(settings, evaluator);
+                    if (!result.ok()) return result.status();
+                    return RunOutcome{*std::move(result), nullptr};
+                  });
+      if (!status.ok()) return status;
+    }
+    if (!suite.baseline) continue;
+    const SuiteBaseline& baseline = *suite.baseline;
+    const ExperimentSettings settings = ForRun(baseline.settings, suite, k);
+    const nlohmann::json baseline_settings(MorlPgSettingsJson(baseline.morl_pg, baseline.network));
+    absl::Status status =
+        run_one(SuiteBaselineDirectory(k), settings, &baseline_settings,
+                [&](problem::Evaluator& evaluator) -> absl::StatusOr<RunOutcome> {
+                  absl::StatusOr<MorlPgRun> run = RunMorlPg(settings, baseline.morl_pg, evaluator,
+                                                            options.training_threads);
+                  if (!run.ok()) return run.status();
+                  nlohmann::ordered_json record = MorlPgSummary(baseline.morl_pg, baseline.network, *run);
+                  return RunOutcome{std::move(run->result), std::move(record)};
+                });
+    if (!status.ok()) return status;
+  }
+  return absl::OkStatus();
+}
+
+}  // namespace neuroaction::coordinator
