@@ -6,6 +6,7 @@
 #   problem/local (the episode runner and thread-pool evaluator)
 #   baseline (problem, policy, highway, moea's Das-Dennis weights): MORL-PG
 #   wire (neuroaction.v1 messages <-> problem types)
+#   service (gRPC servers, the worker service, registration: wire, problem/local)
 add_subdirectory(io)
 add_subdirectory(random)
 add_subdirectory(metrics)
@@ -17,3 +18,4 @@ add_subdirectory(render)
 add_subdirectory(problem)
 add_subdirectory(baseline)
 add_subdirectory(wire)
+add_subdirectory(service)

@@ -1,4 +1,8 @@
-# worker: the stateless gRPC evaluation worker (neuroaction-worker) arrives
-# with the distributed-evaluation issue. It will implement the same
-# problem::Evaluator interface that problem::LocalEvaluator implements, so the
-# coordinator's generation loop (coordinator/generation_loop.h) runs unchanged.
+# worker: neuroaction-worker, a stateless gRPC evaluation worker. This folder
+# holds only the binary's flags, wiring and signal handling; the service it
+# serves (neuroaction.v1.Worker) and its registration with a coordinator are
+# in common/service.
+add_executable(neuroaction-worker main.cc)
+neuroaction_strict(neuroaction-worker)
+target_link_libraries(neuroaction-worker PRIVATE
+  neuroaction_service absl::flags absl::flags_parse absl::flags_usage absl::strings spdlog::spdlog)
