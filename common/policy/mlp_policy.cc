@@ -87,7 +87,7 @@ absl::StatusOr<Eigen::VectorXf> MlpPolicy::Logits(std::span<const float> observa
 absl::StatusOr<int> MlpPolicy::Act(std::span<const float> observation) const {
   absl::StatusOr<Eigen::VectorXf> logits = Logits(observation);
   if (!logits.ok()) return logits.status();
-  return ArgmaxAction(std::span<const float>(logits->data(), static_cast<size_t>(logits->size())));
+  return DeterministicAction(std::span<const float>(logits->data(), static_cast<size_t>(logits->size())));
 }
 
 absl::StatusOr<int> MlpPolicy::SampleAction(std::span<const float> observation,

@@ -58,8 +58,9 @@ class MlpPolicy {
   // env's 5x5 Kinematics array flattened as numpy/nn.Flatten do).
   absl::StatusOr<Eigen::VectorXf> Logits(std::span<const float> observation) const;
 
-  // Deterministic action: argmax of the logits, lowest index on ties
-  // (SB3's predict(obs, deterministic=True)).
+  // Deterministic action, SB3's predict(obs, deterministic=True): the argmax
+  // of the float32 softmax probabilities, lowest index on ties
+  // (DeterministicAction in action_selection.h).
   absl::StatusOr<int> Act(std::span<const float> observation) const;
 
   // Stochastic action: one draw from softmax(logits) using `rng`
