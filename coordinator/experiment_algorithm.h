@@ -1,12 +1,10 @@
-// Builds the configured MOEA for the driving problem: bounds [lower, upper]^D,
-// three objectives, the requested population and any algorithm_parameters
-// overrides on top of the algorithm's published defaults.
-//
-// Population sizes tied to reference or weight vectors follow PlatEMO, which
-// sets N to the size of UniformPoint(N, M): nsga3, moead and moeadd use the
-// nearest Das-Dennis set not above the request (50 -> 45 for 3 objectives).
-// nsga2 and hype use the request as is. Algorithm::PopulationSize() of the
-// result is the size actually used.
+// Builds the configured MOEA for the driving problem through the algorithm
+// registry (common/moea/algorithm_registry.h): bounds [lower, upper]^D, three
+// objectives, the requested population (the registry's population rule:
+// nsga3, moead and moeadd use the Das-Dennis set nearest it from below, 50 ->
+// 45) and any algorithm_parameters overrides on top of the algorithm's
+// published defaults. Algorithm::PopulationSize() of the result is the size
+// actually used.
 #pragma once
 
 #include <cstdint>

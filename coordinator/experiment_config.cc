@@ -11,7 +11,7 @@
 #include "common/highway/config.h"
 #include "common/io/file.h"
 #include "common/metrics/number_format.h"
-#include "common/moea/factory.h"
+#include "common/moea/algorithm_registry.h"
 #include "common/policy/architecture.h"
 #include "common/problem/objectives.h"
 #include "common/scenario/config_json.h"
@@ -59,20 +59,17 @@ absl::Status CheckDistributionIndex(std::string_view field, bool present, double
   return absl::OkStatus();
 }
 
-// Settings that only some algorithms have are rejected for the others, so a
-// typo in the algorithm name cannot silently drop them.
-absl::Status CheckApplies(std::string_view field, bool present, const std::string& algorithm,
-                          const std::vector<std::string>& applies_to) {
-  if (!present) return absl::OkStatus();
-  for (const std::string& name : applies_to) {
-    if (name == algorithm) return absl::OkStatus();
-  }
-  return absl::InvalidArgumentError(absl::StrCat("config field ", std::string(field), " applies only to ",
-                                                 absl::StrJoin(applies_to, ", "), ", not to algorithm ",
-                                                 algorithm));
+// Settings that only some algorithms have (the registry says which) are
+// rejected for the others, so a typo in the algorithm name cannot silently
+// drop them.
+absl::Status CheckApplies(absl::string_view parameter, bool present, const moea::AlgorithmEntry& algorithm) {
+  if (!present || moea::TakesParameter(algorithm, parameter)) return absl::OkStatus();
+  return absl::InvalidArgumentError(absl::StrCat("config field algorithm_parameters.", parameter, " applies only to ",
+                                                 absl::StrJoin(moea::AlgorithmsTaking(parameter), ", "),
+                                                 ", not to algorithm ", algorithm.name));
 }
 
-absl::Status CheckAlgorithmParameters(const AlgorithmParameters& p, const std::string& algorithm) {
+absl::Status CheckAlgorithmParameters(const AlgorithmParameters& p, const moea::AlgorithmEntry& algorithm) {
   const std::string prefix = "algorithm_parameters.";
   if (absl::Status s = CheckProbability(prefix + "crossover_probability", p.has_crossover_probability(),
                                         p.crossover_probability());
@@ -94,16 +91,14 @@ absl::Status CheckAlgorithmParameters(const AlgorithmParameters& p, const std::s
       !s.ok()) {
     return s;
   }
-  if (absl::Status s = CheckApplies(prefix + "neighbourhood_size", p.has_neighbourhood_size(), algorithm,
-                                    {"moead", "moeadd"});
+  if (absl::Status s = CheckApplies("neighbourhood_size", p.has_neighbourhood_size(), algorithm);
       !s.ok()) {
     return s;
   }
   if (p.has_neighbourhood_size() && p.neighbourhood_size() < 2) {
     return FieldError(prefix + "neighbourhood_size", absl::StrCat(p.neighbourhood_size()), "an integer >= 2");
   }
-  if (absl::Status s = CheckApplies(prefix + "neighbourhood_probability", p.has_neighbourhood_probability(),
-                                    algorithm, {"moead", "moeadd"});
+  if (absl::Status s = CheckApplies("neighbourhood_probability", p.has_neighbourhood_probability(), algorithm);
       !s.ok()) {
     return s;
   }
@@ -113,7 +108,7 @@ absl::Status CheckAlgorithmParameters(const AlgorithmParameters& p, const std::s
     return s;
   }
   if (absl::Status s =
-          CheckApplies(prefix + "max_replacements", p.has_max_replacements(), algorithm, {"moead"});
+          CheckApplies("max_replacements", p.has_max_replacements(), algorithm);
       !s.ok()) {
     return s;
   }
@@ -121,7 +116,7 @@ absl::Status CheckAlgorithmParameters(const AlgorithmParameters& p, const std::s
     return FieldError(prefix + "max_replacements", absl::StrCat(p.max_replacements()),
                       "an integer >= 0 (0 = unlimited)");
   }
-  if (absl::Status s = CheckApplies(prefix + "hype_samples", p.has_hype_samples(), algorithm, {"hype"}); !s.ok()) {
+  if (absl::Status s = CheckApplies("hype_samples", p.has_hype_samples(), algorithm); !s.ok()) {
     return s;
   }
   if (p.has_hype_samples() && p.hype_samples() < 1) {
@@ -173,14 +168,12 @@ absl::StatusOr<ExperimentSettings> ResolveExperimentConfig(const ExperimentConfi
   ExperimentSettings settings;
 
   settings.algorithm = config.has_algorithm() ? config.algorithm() : kDefaultAlgorithm;
-  const std::vector<std::string> names = moea::AlgorithmNames();
-  bool known = false;
-  for (const std::string& name : names) known = known || name == settings.algorithm;
-  if (!known) {
+  const moea::AlgorithmEntry* algorithm = moea::FindAlgorithm(settings.algorithm);
+  if (algorithm == nullptr) {
     return FieldError("algorithm", absl::StrCat("\"", settings.algorithm, "\""),
-                      absl::StrCat("one of ", absl::StrJoin(names, ", ")));
+                      absl::StrCat("one of ", absl::StrJoin(moea::AlgorithmNames(), ", ")));
   }
-  if (absl::Status s = CheckAlgorithmParameters(config.algorithm_parameters(), settings.algorithm); !s.ok()) {
+  if (absl::Status s = CheckAlgorithmParameters(config.algorithm_parameters(), *algorithm); !s.ok()) {
     return s;
   }
   settings.algorithm_parameters = config.algorithm_parameters();

@@ -7,7 +7,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
 #include "common/io/file.h"
-#include "common/moea/factory.h"
+#include "common/moea/algorithm_registry.h"
 #include "common/policy/architecture.h"
 
 namespace neuroaction::coordinator {
@@ -131,10 +131,9 @@ absl::StatusOr<SuiteAlgorithm> ParseAlgorithm(const nlohmann::json& entry, const
     return context.Error(absl::StrCat("expected an algorithm name or object, not ", entry.dump()));
   }
   if (algorithm.name.empty()) algorithm.name = algorithm.algorithm;
-  const std::vector<std::string> names = moea::AlgorithmNames();
-  if (std::find(names.begin(), names.end(), algorithm.algorithm) == names.end()) {
+  if (moea::FindAlgorithm(algorithm.algorithm) == nullptr) {
     return context.Error(absl::StrCat("unknown algorithm \"", algorithm.algorithm, "\" (expected one of ",
-                                      absl::StrJoin(names, ", "), ")"));
+                                      absl::StrJoin(moea::AlgorithmNames(), ", "), ")"));
   }
   // The name is a directory: one path component of safe characters.
   const bool safe = !algorithm.name.empty() && algorithm.name != "." && algorithm.name != ".." &&

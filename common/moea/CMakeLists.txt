@@ -2,9 +2,9 @@
 # operators, reference directions and the ZDT/DTLZ test problems.
 add_library(neuroaction_moea
   algorithm.cc
+  algorithm_registry.cc
   constrained_sort.cc
   crowding_distance.cc
-  factory.cc
   front_quality.cc
   hype.cc
   hype_fitness.cc

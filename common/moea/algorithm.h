@@ -26,7 +26,7 @@ struct Bounds {
 };
 
 // What every algorithm needs to know about the problem and the run; each
-// algorithm's params struct holds one of these as `setup` (see factory.h).
+// algorithm's params struct holds one of these as `setup` (see algorithm_registry.h).
 struct AlgorithmSetup {
   Bounds bounds;
   int num_objectives = 0;

@@ -15,8 +15,10 @@
 // Usage: bench_moea [--suite dtlz|zdt|all] [--algorithm NAME] [--seeds S]
 //                   [--problems dtlz1,zdt4,...] [--generations G]
 //                   [--population N] [--moeadd_children 1|2]
-//   --algorithm defaults to nsga3 for DTLZ and nsga2 for ZDT; any factory
-//   name works (moead, moeadd, hype ...). --generations overrides the
+//   --algorithm defaults to nsga3 for DTLZ and nsga2 for ZDT; any registry
+//   name works (moead, moeadd, hype ...). NSGA-III runs with the paper's N
+//   (92 for the DTLZ protocol, the smallest multiple of four above its 91
+//   reference points), not the registry's PlatEMO rule (which would use 91). --generations overrides the
 //   protocol's (0 = protocol). --population overrides the ZDT protocol's
 //   N = 100 (the DTLZ protocol's N = 92 is tied to its 91 reference
 //   points and stays); everything else about the protocol is unchanged.
@@ -39,9 +41,10 @@
 #include "common/metrics/hypervolume.h"
 #include "common/metrics/inverted_generational_distance.h"
 #include "common/metrics/sample_statistics.h"
-#include "common/moea/factory.h"
+#include "common/moea/algorithm_registry.h"
 #include "common/moea/front_quality.h"
 #include "common/moea/moeadd.h"
+#include "common/moea/nsga3.h"
 #include "common/moea/problem_runner.h"
 #include "common/moea/problems.h"
 #include "common/moea/reference_directions.h"
@@ -81,23 +84,36 @@ bool Wanted(const std::string& problem) {
   return false;
 }
 
+template <typename AlgorithmType>
+absl::StatusOr<std::unique_ptr<Algorithm>> Upcast(absl::StatusOr<std::unique_ptr<AlgorithmType>> algorithm) {
+  if (!algorithm.ok()) return algorithm.status();
+  return std::unique_ptr<Algorithm>(*std::move(algorithm));
+}
+
+// The registry's algorithm, except that NSGA-III keeps the paper's N and
+// --moeadd_children reaches MOEA/DD.
+absl::StatusOr<std::unique_ptr<Algorithm>> MakeProtocolAlgorithm(const std::string& algorithm_name,
+                                                                 const neuroaction::moea::AlgorithmSetup& setup) {
+  if (algorithm_name == "nsga3") {
+    neuroaction::moea::Nsga3Params params;
+    params.setup = setup;
+    return Upcast(neuroaction::moea::Nsga3::Create(params));
+  }
+  if (const int children = absl::GetFlag(FLAGS_moeadd_children); algorithm_name == "moeadd" && children != 0) {
+    neuroaction::moea::MoeaddParams params;
+    params.setup = setup;
+    params.children_per_mating = children;
+    return Upcast(neuroaction::moea::Moeadd::Create(params));
+  }
+  return neuroaction::moea::MakeAlgorithm(algorithm_name, setup);
+}
+
 // One run; returns false (after printing why) on error.
 bool RunOnce(const std::string& algorithm_name, const TestProblem& problem, int population, int generations,
              uint64_t seed, const Eigen::MatrixXd& igd_targets, Summary& summary) {
   const auto start = std::chrono::steady_clock::now();
   const neuroaction::moea::AlgorithmSetup setup = neuroaction::moea::SetupFor(problem, population, seed);
-  absl::StatusOr<std::unique_ptr<Algorithm>> algorithm = neuroaction::moea::MakeAlgorithm(algorithm_name, setup);
-  if (const int children = absl::GetFlag(FLAGS_moeadd_children); algorithm_name == "moeadd" && children != 0) {
-    neuroaction::moea::MoeaddParams params;
-    params.setup = setup;
-    params.children_per_mating = children;
-    absl::StatusOr<std::unique_ptr<neuroaction::moea::Moeadd>> moeadd = neuroaction::moea::Moeadd::Create(params);
-    if (moeadd.ok()) {
-      algorithm = std::unique_ptr<Algorithm>(*std::move(moeadd));
-    } else {
-      algorithm = moeadd.status();
-    }
-  }
+  absl::StatusOr<std::unique_ptr<Algorithm>> algorithm = MakeProtocolAlgorithm(algorithm_name, setup);
   if (!algorithm.ok()) {
     std::fprintf(stderr, "bench_moea: %s\n", std::string(algorithm.status().message()).c_str());
     return false;

@@ -1,5 +1,6 @@
 # One GoogleTest binary per test file.
 set(NEUROACTION_MOEA_TESTS
+  algorithm_registry_test
   cli_test
   front_quality_test
   hype_test

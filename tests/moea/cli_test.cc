@@ -27,7 +27,8 @@ class MoeaCliTest : public testing::BinaryTest {
 
 TEST_F(MoeaCliTest, SolveWritesPopulationCsvAndQualityJson) {
   const std::string csv = Path("front.csv");
-  CommandResult run = Execute("moea solve --problem dtlz2 --objectives 3 --algorithm nsga3 --population 92 "
+  // The registry's population rule, as in the coordinator: 50 -> 45 Das-Dennis points.
+  CommandResult run = Execute("moea solve --problem dtlz2 --objectives 3 --algorithm nsga3 --population 50 "
                               "--generations 30 --seed 4 --out " + csv);
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const nlohmann::json line = nlohmann::json::parse(run.out);
@@ -35,9 +36,9 @@ TEST_F(MoeaCliTest, SolveWritesPopulationCsvAndQualityJson) {
   EXPECT_EQ(line["algorithm"], "nsga3");
   EXPECT_EQ(line["objectives"], 3);
   EXPECT_EQ(line["variables"], 12);
-  EXPECT_EQ(line["population"], 92);
+  EXPECT_EQ(line["population"], 45);
   EXPECT_EQ(line["generations"], 30);
-  EXPECT_EQ(line["evaluations"], 30 * 92);
+  EXPECT_EQ(line["evaluations"], 30 * 45);
   EXPECT_EQ(line["seed"], 4);
   EXPECT_EQ(line["hv_reference"], (std::vector<double>{1.1, 1.1, 1.1}));
   // Closed form: 1.1^3 - pi / 6.
@@ -48,7 +49,7 @@ TEST_F(MoeaCliTest, SolveWritesPopulationCsvAndQualityJson) {
   EXPECT_LE(line["igd_plus"].get<double>(), line["igd"].get<double>());
 
   const std::vector<std::string> rows = absl::StrSplit(Slurp(csv), '\n', absl::SkipEmpty());
-  ASSERT_EQ(rows.size(), 93u);
+  ASSERT_EQ(rows.size(), 46u);
   EXPECT_EQ(rows[0], "f1,f2,f3,x1,x2,x3,x4,x5,x6,x7,x8,x9,x10,x11,x12");
   EXPECT_EQ(std::vector<std::string>(absl::StrSplit(rows[1], ',')).size(), 15u);
 

@@ -1,8 +1,8 @@
 // Saving mid-run and restoring into a fresh object continues the run bit for
-// bit, for every algorithm the factory builds.
+// bit, for every algorithm the registry builds.
 #include <string>
 
-#include "common/moea/factory.h"
+#include "common/moea/algorithm_registry.h"
 #include "common/moea/problem_runner.h"
 #include "common/moea/problems.h"
 #include "gtest/gtest.h"
@@ -96,19 +96,6 @@ TEST_P(SaveRestore, RejectsForeignOrMismatchedState) {
 INSTANTIATE_TEST_SUITE_P(AllAlgorithms, SaveRestore,
                          ::testing::Values("nsga2", "nsga3", "moead", "moeadd", "hype"),
                          [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
-
-TEST(Factory, BuildsEveryNamedAlgorithmAndRejectsOthers) {
-  std::unique_ptr<TestProblem> dtlz2 = *MakeTestProblem("dtlz2", 3);
-  for (const std::string& name : AlgorithmNames()) {
-    absl::StatusOr<std::unique_ptr<Algorithm>> algorithm = MakeAlgorithm(name, SetupFor(*dtlz2, 30, 1));
-    ASSERT_TRUE(algorithm.ok()) << name << ": " << algorithm.status();
-    EXPECT_EQ((*algorithm)->Name(), name);
-  }
-  absl::Status unknown = MakeAlgorithm("spea2", SetupFor(*dtlz2, 30, 1)).status();
-  EXPECT_EQ(unknown.code(), absl::StatusCode::kInvalidArgument);
-  EXPECT_NE(unknown.message().find("spea2"), absl::string_view::npos);
-  EXPECT_EQ(MakeAlgorithm("nsga2", SetupFor(*dtlz2, 1, 1)).status().code(), absl::StatusCode::kInvalidArgument);
-}
 
 }  // namespace
 }  // namespace neuroaction::moea

@@ -9,8 +9,9 @@
 // Generations count Ask/Tell rounds including the initial population, so a
 // run costs G * population evaluations (the spec's "population 50, 1000
 // evaluations (20 generations)"). The population printed is the one the
-// algorithm actually uses (NSGA-III keeps P; MOEA/D and MOEA/DD use the
-// number of Das-Dennis weight vectors nearest P from below).
+// algorithm actually uses: the algorithm registry's rule, as in the
+// coordinator (nsga2 and hype keep P; nsga3, moead and moeadd use the
+// Das-Dennis set nearest P from below, 50 -> 45 for three objectives).
 //
 // CSV: header f1,...,fM,x1,...,xN, one row per population member, values in
 // shortest round-trip form. JSON keys: problem, algorithm, objectives,
@@ -32,7 +33,7 @@
 #include "tools/neuroaction/commands.h"
 #include "tools/neuroaction/flags.h"
 #include "common/io/file.h"
-#include "common/moea/factory.h"
+#include "common/moea/algorithm_registry.h"
 #include "common/moea/front_quality.h"
 #include "common/moea/population_algorithm.h"
 #include "common/moea/problem_runner.h"
@@ -49,6 +50,17 @@ constexpr char kUsage[] =
     "--population P --generations G [--seed S] [--out FRONT.csv]";
 
 constexpr int64_t kDefaultSeed = 1;
+
+// kUsage and the registry's algorithms, one a line.
+std::string Usage() {
+  std::string usage = absl::StrCat(kUsage, "\nalgorithms:");
+  for (const moea::AlgorithmEntry& algorithm : moea::Algorithms()) {
+    absl::StrAppend(&usage, "\n  ", algorithm.name, ": ", algorithm.description,
+                    algorithm.population_from_reference_set ? "; population: the Das-Dennis set nearest P from below"
+                                                            : "");
+  }
+  return usage;
+}
 
 std::string RoundTrip(double value) {
   char buffer[32];
@@ -135,11 +147,11 @@ absl::Status Solve() {
 
 int RunMoeaCommand(const std::vector<std::string>& args) {
   if (args.size() != 1 || args[0] != "solve") {
-    std::fprintf(stderr, "%s\n", kUsage);
+    std::fprintf(stderr, "%s\n", Usage().c_str());
     return 2;
   }
   if (absl::Status s = Solve(); !s.ok()) {
-    std::fprintf(stderr, "neuroaction moea solve: %s\n%s\n", std::string(s.message()).c_str(), kUsage);
+    std::fprintf(stderr, "neuroaction moea solve: %s\n%s\n", std::string(s.message()).c_str(), Usage().c_str());
     return s.code() == absl::StatusCode::kInvalidArgument ? 2 : 1;
   }
   return 0;
