@@ -22,6 +22,9 @@ services:
     command: ["neuroaction-worker", "--listen", "0.0.0.0:50051", "--threads", "${NEUROACTION_WORKER_THREADS:-1}"]
     deploy:
       replicas: 3
+    # SIGTERM lets a worker finish its in-flight batch (up to 25 s, its
+    # --grace); Docker honours this, podman-compose 1.0.3 uses `down -t`.
+    stop_grace_period: 30s
     # The standard gRPC health service; the string form (a shell command)
     # because podman-compose 1.0.3 mangles the list form for every replica
     # after the first.
