@@ -19,7 +19,9 @@ std::shared_ptr<const CachedProblem> ProblemCache::Find(const std::string& hash)
 }
 
 absl::StatusOr<std::shared_ptr<const CachedProblem>> ProblemCache::Insert(const std::string& hash,
-                                                                          const problem::ProblemSpec& spec) {
+                                                                          const problem::ProblemSpec& spec,
+                                                                          bool* created) {
+  *created = false;
   if (std::shared_ptr<const CachedProblem> cached = Find(hash)) return cached;
   // Created outside the lock: it starts threads and simulators.
   absl::StatusOr<std::unique_ptr<problem::LocalEvaluator>> evaluator = problem::LocalEvaluator::Create(spec, threads_);
@@ -36,13 +38,9 @@ absl::StatusOr<std::shared_ptr<const CachedProblem>> ProblemCache::Insert(const 
     if (cached->hash == hash) return cached;
   }
   entries_.push_front(entry);
+  *created = true;
   while (entries_.size() > capacity_) evicted.splice(evicted.begin(), entries_, std::prev(entries_.end()));
   return entry;
-}
-
-size_t ProblemCache::size() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  return entries_.size();
 }
 
 }  // namespace neuroaction::service

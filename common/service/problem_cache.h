@@ -31,16 +31,14 @@ class ProblemCache {
   std::shared_ptr<const CachedProblem> Find(const std::string& hash);
 
   // The problem `spec` (whose hash is `hash`), created and cached unless it
-  // already is. Errors: those of LocalEvaluator::Create.
+  // already is (`created` says which). Errors: those of LocalEvaluator::Create.
   absl::StatusOr<std::shared_ptr<const CachedProblem>> Insert(const std::string& hash,
-                                                              const problem::ProblemSpec& spec);
-
-  size_t size() const;
+                                                              const problem::ProblemSpec& spec, bool* created);
 
  private:
   const size_t capacity_;
   const int threads_;
-  mutable std::mutex mutex_;
+  std::mutex mutex_;
   // Most recently used first. An entry evicted while a batch still uses it
   // lives on until that batch lets go of it.
   std::list<std::shared_ptr<const CachedProblem>> entries_;

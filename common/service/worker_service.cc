@@ -67,9 +67,9 @@ absl::StatusOr<std::shared_ptr<const CachedProblem>> WorkerService::ResolveProbl
     return absl::FailedPreconditionError(absl::StrCat("problem_hash ", request.problem_hash(),
                                                       " does not match the problem sent, whose hash is ", hash));
   }
-  const size_t cached_before = problems_.size();
-  absl::StatusOr<std::shared_ptr<const CachedProblem>> cached = problems_.Insert(hash, *spec);
-  if (cached.ok() && problems_.size() != cached_before) {
+  bool created = false;
+  absl::StatusOr<std::shared_ptr<const CachedProblem>> cached = problems_.Insert(hash, *spec, &created);
+  if (created) {
     spdlog::info("new problem {}: {}, {} objectives, {} actions", hash,
                  policy::DescribeArchitecture(spec->architecture), problem::ObjectiveScalingName(spec->scaling),
                  spec->stochastic_actions ? "stochastic" : "argmax");

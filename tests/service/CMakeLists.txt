@@ -20,3 +20,4 @@ neuroaction_test(service_worker_process_test SOURCES worker_process_test.cc
 add_dependencies(service_worker_process_test neuroaction-worker)
 neuroaction_test(service_registration_test SOURCES registration_test.cc LIBS neuroaction_proto_services)
 add_dependencies(service_registration_test neuroaction-worker)
+neuroaction_test(service_problem_cache_test SOURCES problem_cache_test.cc LIBS neuroaction_service)

@@ -142,6 +142,32 @@ TEST_F(WorkerProcessTest, BatchesAreAnsweredBitForBitAsTheLocalEvaluatorAnswersT
   }
 }
 
+TEST_F(WorkerProcessTest, ACandidateThatCannotBeEvaluatedGetsItsOwnError) {
+  Eigen::MatrixXd decisions = problem::testing::UniformDecisions(3, dimension_, 6);
+  decisions(1, 0) = 1e300;  // finite, so the request is well formed, but beyond float32: the decoder refuses it
+  const auto seeds = [](int) { return std::vector<uint64_t>{31, 32}; };
+  const v1::EvaluateRequest request = MakeRequest(spec_, decisions, seeds);
+  v1::EvaluateResponse response;
+  const grpc::Status status = Evaluate(request, &response);
+  ASSERT_TRUE(status.ok()) << status.error_message();
+  ASSERT_EQ(response.results_size(), 3);
+  EXPECT_EQ(response.results(1).id(), 101u);
+  EXPECT_EQ(response.results(1).error(), "decision vector value [0] is 1e+300; expected a finite float32 value");
+  EXPECT_EQ(response.results(1).objectives_size(), 0);
+
+  absl::StatusOr<std::unique_ptr<problem::LocalEvaluator>> local = problem::LocalEvaluator::Create(spec_, 1);
+  ASSERT_TRUE(local.ok()) << local.status();
+  for (int i : {0, 2}) {
+    const Eigen::MatrixXd row = decisions.row(i);
+    absl::StatusOr<problem::BatchEvaluation> embedded = (*local)->Evaluate(row, seeds(i), {});
+    ASSERT_TRUE(embedded.ok()) << embedded.status();
+    absl::StatusOr<wire::CandidateEvaluation> remote =
+        wire::CandidateResultFromProto(response.results(i), request.candidates(i), false);
+    ASSERT_TRUE(remote.ok()) << remote.status();
+    EXPECT_TRUE(SameBits(remote->objectives, embedded->objectives.row(0).transpose()));
+  }
+}
+
 TEST_F(WorkerProcessTest, OtherProtocolVersionOrProblemIsFailedPrecondition) {
   const Eigen::MatrixXd decisions = problem::testing::UniformDecisions(1, dimension_, 2);
   const auto seeds = [](int) { return std::vector<uint64_t>{4}; };
