@@ -4,6 +4,7 @@
 #   highway (simulator: std, Eigen, random), moea (metrics, proto messages)
 #   problem (highway, policy), scenario (highway), render (highway)
 #   problem/local (the episode runner and thread-pool evaluator)
+#   cli (command-line plumbing every binary shares: absl only)
 #   baseline (problem, policy, highway, moea's Das-Dennis weights): MORL-PG
 #   wire (neuroaction.v1 messages <-> problem types)
 #   service (gRPC servers, the worker service, registration: wire, problem/local)
@@ -19,3 +20,4 @@ add_subdirectory(problem)
 add_subdirectory(baseline)
 add_subdirectory(wire)
 add_subdirectory(service)
+add_subdirectory(cli)

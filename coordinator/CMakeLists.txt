@@ -22,5 +22,5 @@ target_link_libraries(neuroaction_coordinator
 add_executable(neuroaction-coordinator main.cc)
 neuroaction_strict(neuroaction-coordinator)
 target_link_libraries(neuroaction-coordinator PRIVATE
-  neuroaction_coordinator neuroaction_problem_local absl::flags absl::flags_parse absl::flags_usage absl::strings
+  neuroaction_coordinator neuroaction_problem_local neuroaction_cli absl::flags absl::strings
   spdlog::spdlog)

@@ -13,10 +13,9 @@
 #include <vector>
 
 #include "absl/flags/flag.h"
-#include "absl/flags/parse.h"
-#include "absl/flags/usage.h"
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
+#include "common/cli/command_line.h"
 #include "common/problem/local/local_evaluator.h"
 #include "coordinator/experiment_config.h"
 #include "coordinator/experiment_output.h"
@@ -34,9 +33,14 @@ ABSL_FLAG(std::optional<int>, population, std::nullopt, "Overrides the config's 
 
 namespace {
 
+constexpr char kUsage[] =
+    "Runs a NeuroAction experiment.\n"
+    "  neuroaction-coordinator [--config FILE] --out DIR [--local-workers N]\n"
+    "                          [--algorithm A] [--seed S] [--evaluations E] [--population P]";
+
 int Fail(const absl::Status& status) {
   std::fprintf(stderr, "neuroaction-coordinator: %s\n", std::string(status.message()).c_str());
-  return 1;
+  return neuroaction::cli::ExitCode(status);
 }
 
 int Run() {
@@ -77,25 +81,11 @@ int Run() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  absl::SetProgramUsageMessage(
-      "Runs a NeuroAction experiment.\n"
-      "  neuroaction-coordinator [--config FILE] --out DIR [--local-workers N]\n"
-      "                          [--algorithm A] [--seed S] [--evaluations E] [--population P]");
-  // absl spells flags with underscores; accept the documented --local-workers too.
-  std::vector<std::string> arguments(argv, argv + argc);
-  for (std::string& argument : arguments) {
-    for (const char* dashed : {"--local-workers", "-local-workers"}) {
-      const std::string prefix(dashed);
-      if (argument == prefix || argument.rfind(prefix + "=", 0) == 0) {
-        argument.replace(argument.find("local-workers"), 13, "local_workers");
-      }
-    }
-  }
-  std::vector<char*> pointers;
-  for (std::string& argument : arguments) pointers.push_back(argument.data());
-  const std::vector<char*> positional = absl::ParseCommandLine(static_cast<int>(pointers.size()), pointers.data());
-  if (positional.size() > 1) {
-    std::fprintf(stderr, "neuroaction-coordinator: unexpected argument '%s' (see --help)\n", positional[1]);
+  const neuroaction::cli::CommandLine command_line = neuroaction::cli::ParseCommandLine(argc, argv, kUsage);
+  if (command_line.exit_code) return *command_line.exit_code;
+  if (command_line.positional.size() > 1) {
+    std::fprintf(stderr, "neuroaction-coordinator: unexpected argument '%s' (see --help)\n",
+                 command_line.positional[1].c_str());
     return 2;
   }
   // Progress goes to stderr so that stdout stays free for scripts.

@@ -3,4 +3,4 @@
 add_library(neuroaction_cli command_line.cc)
 neuroaction_strict(neuroaction_cli)
 target_include_directories(neuroaction_cli PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(neuroaction_cli PUBLIC absl::flags absl::status PRIVATE absl::flags_reflection absl::flags_usage absl::strings)
+target_link_libraries(neuroaction_cli PUBLIC absl::flags absl::status PRIVATE absl::flags_reflection absl::strings)

@@ -7,7 +7,6 @@
 
 #include "absl/flags/commandlineflag.h"
 #include "absl/flags/reflection.h"
-#include "absl/flags/usage.h"
 #include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_replace.h"
@@ -28,7 +27,7 @@ bool IsHelpRequest(std::string_view argument) {
 }
 
 // The flag an argument's name refers to, accepting hyphens for underscores.
-absl::CommandLineFlag* FindFlag(std::string_view name) {
+absl::CommandLineFlag* FindFlag(const std::string& name) {
   absl::CommandLineFlag* flag = absl::FindCommandLineFlag(name);
   if (flag == nullptr) flag = absl::FindCommandLineFlag(absl::StrReplaceAll(name, {{"-", "_"}}));
   return flag != nullptr && IsOwnFlag(*flag) ? flag : nullptr;
@@ -65,7 +64,7 @@ std::string HelpText(const std::string& usage) {
   std::string text = absl::StrCat(usage, "\n\nFlags (default after '='):\n");
   for (const absl::CommandLineFlag* flag : flags) {
     std::string value = flag->DefaultValue();
-    if (value.empty()) value = "\"\"";
+    if (value.empty()) value = flag->IsOfType<std::string>() ? "\"\"" : "(unset)";
     absl::StrAppend(&text, "  ", FlagSpelling(std::string(flag->Name())), "=", value, "\n      ", flag->Help(),
                     "\n");
   }
@@ -73,7 +72,6 @@ std::string HelpText(const std::string& usage) {
 }
 
 CommandLine ParseCommandLine(int argc, char** argv, const std::string& usage) {
-  absl::SetProgramUsageMessage(usage);
   CommandLine result;
   const std::string program = argc > 0 ? argv[0] : "neuroaction";
   result.positional.push_back(program);
@@ -106,7 +104,7 @@ CommandLine ParseCommandLine(int argc, char** argv, const std::string& usage) {
     if (equals != std::string::npos) value = argument.substr(equals + 1);
     if (flag == nullptr) {
       // --noverbose / --no-verbose for a boolean --verbose.
-      for (std::string_view prefix : {"no-", "no"}) {
+      for (const std::string prefix : {"no-", "no"}) {
         absl::CommandLineFlag* negated = absl::StartsWith(name, prefix) ? FindFlag(name.substr(prefix.size())) : nullptr;
         if (negated != nullptr && negated->IsOfType<bool>() && !value.has_value()) {
           flag = negated;
@@ -128,6 +126,8 @@ CommandLine ParseCommandLine(int argc, char** argv, const std::string& usage) {
     }
     std::string error;
     if (!flag->ParseFrom(*value, &error)) {
+      // absl's message names the flag by its underscored name.
+      error = absl::StrReplaceAll(error, {{absl::StrCat("'", flag->Name(), "'"), spelling}});
       return fail(absl::StrCat(spelling, "=", value->substr(0, 40), value->size() > 40 ? "..." : "", ": ", error));
     }
   }

@@ -147,8 +147,22 @@ TEST_F(CoordinatorBinaryTest, BadConfigsFailWithAMessageNamingTheField) {
   EXPECT_NE(missing.exit_code, 0);
   EXPECT_NE(missing.err.find("absent.json"), std::string::npos) << missing.err;
   const neuroaction::testing::CommandResult no_out = Run("");
-  EXPECT_NE(no_out.exit_code, 0);
+  EXPECT_EQ(no_out.exit_code, 2) << "a usage error";
   EXPECT_NE(no_out.err.find("--out"), std::string::npos) << no_out.err;
+  const neuroaction::testing::CommandResult bad_config = Run("--out " + (dir_ / "out").string() + " --population=0");
+  EXPECT_EQ(bad_config.exit_code, 2) << "bad input: " << bad_config.err;
+}
+
+TEST_F(CoordinatorBinaryTest, HelpListsEveryFlagAsTypedWithItsDefaultAndExitsZero) {
+  const neuroaction::testing::CommandResult help = Run("--help");
+  EXPECT_EQ(help.exit_code, 0) << help.err;
+  for (const char* entry : {"--config=\"\"", "--out=\"\"", "--local-workers=0", "--algorithm=(unset)", "--seed=(unset)",
+                            "--evaluations=(unset)", "--population=(unset)"}) {
+    EXPECT_NE(help.out.find(entry), std::string::npos) << entry << " missing from\n" << help.out;
+  }
+  const neuroaction::testing::CommandResult unknown = Run("--local-workerz=2");
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_NE(unknown.err.find("unknown flag --local-workerz"), std::string::npos) << unknown.err;
 }
 
 }  // namespace

@@ -13,5 +13,5 @@ neuroaction_strict(neuroaction)
 target_include_directories(neuroaction PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(neuroaction PRIVATE
   neuroaction_coordinator neuroaction_problem_local neuroaction_scenario neuroaction_render neuroaction_moea neuroaction_metrics neuroaction_io
-  absl::flags absl::flags_parse absl::flags_usage absl::strings absl::status absl::statusor spdlog::spdlog
+  neuroaction_cli absl::flags absl::strings absl::status absl::statusor spdlog::spdlog
   nlohmann_json::nlohmann_json Threads::Threads)

@@ -4,11 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "absl/flags/parse.h"
-#include "absl/flags/usage.h"
-#include "absl/flags/usage_config.h"
-#include "absl/strings/match.h"
-#include "absl/strings/string_view.h"
+#include "common/cli/command_line.h"
 #include "tools/neuroaction/commands.h"
 
 namespace {
@@ -29,27 +25,10 @@ constexpr char kUsage[] =
 
 }  // namespace
 
-// Every flag of this tool is defined in tools/neuroaction/flags.cc; --help lists them.
-bool IsToolFlagFile(absl::string_view filename) { return absl::StrContains(filename, "tools/neuroaction/flags.cc"); }
-
 int main(int argc, char** argv) {
-  absl::SetProgramUsageMessage(kUsage);
-  absl::FlagsUsageConfig usage_config;
-  usage_config.contains_help_flags = IsToolFlagFile;
-  usage_config.contains_helpshort_flags = IsToolFlagFile;
-  absl::SetFlagsUsageConfig(usage_config);
-  // absl spells flags with underscores; accept the documented --local-workers too.
-  std::vector<std::string> arguments(argv, argv + argc);
-  for (std::string& argument : arguments) {
-    for (const std::string prefix : {"--local-workers", "-local-workers"}) {
-      if (argument == prefix || argument.rfind(prefix + "=", 0) == 0) {
-        argument.replace(argument.find("local-workers"), 13, "local_workers");
-      }
-    }
-  }
-  std::vector<char*> pointers;
-  for (std::string& argument : arguments) pointers.push_back(argument.data());
-  std::vector<char*> positional = absl::ParseCommandLine(static_cast<int>(pointers.size()), pointers.data());
+  const neuroaction::cli::CommandLine command_line = neuroaction::cli::ParseCommandLine(argc, argv, kUsage);
+  if (command_line.exit_code) return *command_line.exit_code;
+  const std::vector<std::string>& positional = command_line.positional;
   if (positional.size() < 2) {
     std::fputs(kUsage, stderr);
     return 2;
