@@ -9,7 +9,9 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
 #include "common/highway/config.h"
+#include "common/io/excerpt.h"
 #include "common/io/file.h"
+#include "common/io/json_reader.h"
 #include "common/metrics/number_format.h"
 #include "common/moea/algorithm_registry.h"
 #include "common/policy/architecture.h"
@@ -28,9 +30,14 @@ constexpr int kMaxPopulation = 100000;
 constexpr int kMaxEpisodes = 10000;
 constexpr int kMaxTestSeeds = 100000;
 
+// protobuf's description names the field and may quote the bad value whole;
+// it is cut to a readable length.
 std::string ProtobufMessage(const google::protobuf::util::Status& status) {
-  return std::string(status.message().data(), status.message().size());
+  return io::Excerpt(absl::string_view(status.message().data(), status.message().size()), 200);
 }
+
+// A string value as messages quote it: its first characters only.
+std::string Quoted(const std::string& value) { return absl::StrCat("\"", io::Excerpt(value), "\""); }
 
 absl::Status FieldError(std::string_view field, const std::string& value, std::string_view expected) {
   return absl::InvalidArgumentError(
@@ -129,7 +136,7 @@ absl::StatusOr<highway::EnvConfig> ResolveEnv(const ExperimentConfig& config, st
   preset = config.has_env_preset() ? config.env_preset() : kDefaultEnvPreset;
   const std::optional<highway::EnvConfig> base = highway::PresetConfig(preset);
   if (!base) {
-    return FieldError("env_preset", absl::StrCat("\"", preset, "\""), "highway-v0 or highway-fast-v0");
+    return FieldError("env_preset", Quoted(preset), "highway-v0 or highway-fast-v0");
   }
   if (!config.has_env_config()) return *base;
   std::string text;
@@ -137,9 +144,9 @@ absl::StatusOr<highway::EnvConfig> ResolveEnv(const ExperimentConfig& config, st
       !s.ok()) {
     return absl::InvalidArgumentError(absl::StrCat("config field env_config: ", ProtobufMessage(s)));
   }
-  const nlohmann::json dict = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
-  if (dict.is_discarded()) return absl::InternalError("config field env_config: could not be re-read as JSON");
-  absl::StatusOr<highway::EnvConfig> env = scenario::ParseEnvConfig(dict, *base);
+  absl::StatusOr<nlohmann::json> dict = io::ParseJson(text, "config field env_config");
+  if (!dict.ok()) return dict.status();
+  absl::StatusOr<highway::EnvConfig> env = scenario::ParseEnvConfig(*dict, *base);
   if (!env.ok()) return absl::InvalidArgumentError(absl::StrCat("config field env_config: ", env.status().message()));
   return env;
 }
@@ -147,6 +154,13 @@ absl::StatusOr<highway::EnvConfig> ResolveEnv(const ExperimentConfig& config, st
 }  // namespace
 
 absl::StatusOr<ExperimentConfig> ParseExperimentConfig(std::string_view json, std::string_view source) {
+  // protobuf's JSON parser has its own, looser rules (it keeps the last of
+  // two equal keys); the bounded reader's checks come first.
+  if (absl::Status s = io::CheckJson(absl::string_view(json.data(), json.size()),
+                                     absl::string_view(source.data(), source.size()));
+      !s.ok()) {
+    return s;
+  }
   ExperimentConfig config;
   google::protobuf::util::JsonParseOptions options;
   options.ignore_unknown_fields = false;
@@ -170,7 +184,7 @@ absl::StatusOr<ExperimentSettings> ResolveExperimentConfig(const ExperimentConfi
   settings.algorithm = config.has_algorithm() ? config.algorithm() : kDefaultAlgorithm;
   const moea::AlgorithmEntry* algorithm = moea::FindAlgorithm(settings.algorithm);
   if (algorithm == nullptr) {
-    return FieldError("algorithm", absl::StrCat("\"", settings.algorithm, "\""),
+    return FieldError("algorithm", Quoted(settings.algorithm),
                       absl::StrCat("one of ", absl::StrJoin(moea::AlgorithmNames(), ", ")));
   }
   if (absl::Status s = CheckAlgorithmParameters(config.algorithm_parameters(), *algorithm); !s.ok()) {
@@ -218,7 +232,7 @@ absl::StatusOr<ExperimentSettings> ResolveExperimentConfig(const ExperimentConfi
   const std::string activation_name = config.policy().has_activation() ? config.policy().activation() : "tanh";
   absl::StatusOr<policy::Activation> activation = policy::ParseActivation(activation_name);
   if (!activation.ok()) {
-    return FieldError("policy.activation", absl::StrCat("\"", activation_name, "\""), "\"tanh\" or \"relu\"");
+    return FieldError("policy.activation", Quoted(activation_name), "\"tanh\" or \"relu\"");
   }
   absl::StatusOr<policy::PolicyArchitecture> architecture =
       problem::ArchitectureFor(settings.problem.env, hidden_sizes, *activation);
@@ -242,7 +256,7 @@ absl::StatusOr<ExperimentSettings> ResolveExperimentConfig(const ExperimentConfi
   const std::string scaling_name = config.has_objective_scaling() ? config.objective_scaling() : "raw";
   absl::StatusOr<problem::ObjectiveScaling> scaling = problem::ParseObjectiveScaling(scaling_name);
   if (!scaling.ok()) {
-    return FieldError("objective_scaling", absl::StrCat("\"", scaling_name, "\""), "\"raw\" or \"weighted\"");
+    return FieldError("objective_scaling", Quoted(scaling_name), "\"raw\" or \"weighted\"");
   }
   settings.problem.scaling = *scaling;
 

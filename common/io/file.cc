@@ -1,12 +1,14 @@
 #include "common/io/file.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <zlib.h>
 
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
-#include <sstream>
 
 #include "absl/status/status.h"
 #include "absl/strings/match.h"
@@ -15,43 +17,117 @@
 namespace neuroaction::io {
 namespace {
 
-absl::StatusOr<std::string> ReadGzip(const std::string& path) {
-  gzFile file = gzopen(path.c_str(), "rb");
-  if (file == nullptr) {
+constexpr size_t kChunk = size_t{1} << 16;
+
+// What a non-regular file is, for the refusal message.
+const char* KindOf(mode_t mode) {
+  if (S_ISDIR(mode)) return "a directory";
+  if (S_ISFIFO(mode)) return "a FIFO (named pipe)";
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISBLK(mode)) return "a block device";
+  if (S_ISSOCK(mode)) return "a socket";
+  return "not a regular file";
+}
+
+absl::Status NotRegular(const std::string& path, mode_t mode) {
+  return absl::InvalidArgumentError(
+      absl::StrCat("'", path, "' is ", KindOf(mode), ": expected a regular file"));
+}
+
+absl::Status TooLarge(const std::string& path, uint64_t size, uint64_t limit) {
+  return absl::InvalidArgumentError(
+      absl::StrCat("'", path, "' is ", size, " bytes: at most ", limit, " are read"));
+}
+
+// Closes the descriptor on every path out of ReadRegularFile.
+struct Descriptor {
+  int fd = -1;
+  ~Descriptor() {
+    if (fd >= 0) ::close(fd);
+  }
+};
+
+// The bytes of a regular file of at most `limit` bytes. The type and size
+// are checked on the path before opening (opening a FIFO would block) and
+// again on the open descriptor (the path may have been replaced meanwhile);
+// reading stops one byte past the limit, so a file that grows is refused too.
+absl::StatusOr<std::string> ReadRegularFile(const std::string& path, uint64_t limit) {
+  struct stat info {};
+  if (::stat(path.c_str(), &info) != 0) {
     return absl::NotFoundError(absl::StrCat("cannot open '", path, "': ", std::strerror(errno)));
   }
+  if (!S_ISREG(info.st_mode)) return NotRegular(path, info.st_mode);
+  if (static_cast<uint64_t>(info.st_size) > limit) return TooLarge(path, static_cast<uint64_t>(info.st_size), limit);
+  Descriptor file{::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC)};
+  if (file.fd < 0) return absl::NotFoundError(absl::StrCat("cannot open '", path, "': ", std::strerror(errno)));
+  if (::fstat(file.fd, &info) != 0 || !S_ISREG(info.st_mode)) return NotRegular(path, info.st_mode);
   std::string contents;
-  char buffer[1 << 16];
+  contents.reserve(static_cast<size_t>(info.st_size));
+  char buffer[kChunk];
   while (true) {
-    const int n = gzread(file, buffer, sizeof(buffer));
-    if (n < 0) {
-      int code = 0;
-      const std::string message = gzerror(file, &code);
-      gzclose(file);
-      return absl::DataLossError(absl::StrCat("corrupt gzip file '", path, "': ", message));
-    }
+    const ssize_t n = ::read(file.fd, buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) return absl::DataLossError(absl::StrCat("error reading '", path, "': ", std::strerror(errno)));
     if (n == 0) break;
     contents.append(buffer, static_cast<size_t>(n));
+    if (contents.size() > limit) return TooLarge(path, contents.size(), limit);
   }
-  // gzread returns 0 both at a clean end and when the stream is truncated;
-  // only gzclose reports the missing trailer.
-  if (gzclose(file) != Z_OK) {
-    return absl::DataLossError(absl::StrCat("truncated gzip file '", path, "'"));
+  return contents;
+}
+
+// Inflates gzip data (one member or several concatenated, as gzip writes
+// them) chunk by chunk, giving up once the output passes `limit`.
+absl::StatusOr<std::string> Inflate(const std::string& path, const std::string& compressed, uint64_t limit) {
+  if (compressed.size() < 2 || static_cast<unsigned char>(compressed[0]) != 0x1f ||
+      static_cast<unsigned char>(compressed[1]) != 0x8b) {
+    return absl::InvalidArgumentError(absl::StrCat("'", path, "' is not a gzip file (its name ends in .gz)"));
   }
+  z_stream stream{};
+  if (inflateInit2(&stream, 16 + MAX_WBITS) != Z_OK) {
+    return absl::InternalError(absl::StrCat("cannot inflate '", path, "': zlib initialisation failed"));
+  }
+  stream.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(compressed.data()));
+  stream.avail_in = static_cast<uInt>(compressed.size());
+  std::string contents;
+  char buffer[kChunk];
+  absl::Status status = absl::OkStatus();
+  while (true) {
+    stream.next_out = reinterpret_cast<Bytef*>(buffer);
+    stream.avail_out = sizeof buffer;
+    const int code = inflate(&stream, Z_NO_FLUSH);
+    if (code != Z_OK && code != Z_STREAM_END && code != Z_BUF_ERROR) {
+      status = absl::DataLossError(absl::StrCat("corrupt gzip file '", path, "': ",
+                                                stream.msg != nullptr ? stream.msg : "invalid data"));
+      break;
+    }
+    contents.append(buffer, sizeof buffer - stream.avail_out);
+    if (contents.size() > limit) {
+      status = absl::InvalidArgumentError(absl::StrCat("'", path, "' inflates to more than ", limit,
+                                                       " bytes: at most ", limit, " are read"));
+      break;
+    }
+    if (code == Z_STREAM_END) {
+      if (stream.avail_in == 0) break;
+      inflateReset(&stream);  // the next member of a multi-member file
+      continue;
+    }
+    if (code == Z_BUF_ERROR || (stream.avail_in == 0 && stream.avail_out != 0)) {
+      status = absl::DataLossError(absl::StrCat("truncated gzip file '", path, "'"));
+      break;
+    }
+  }
+  inflateEnd(&stream);
+  if (!status.ok()) return status;
   return contents;
 }
 
 }  // namespace
 
-absl::StatusOr<std::string> ReadFile(absl::string_view path_view) {
+absl::StatusOr<std::string> ReadFile(absl::string_view path_view, const ReadLimits& limits) {
   const std::string path(path_view);
-  if (absl::EndsWith(path, ".gz")) return ReadGzip(path);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return absl::NotFoundError(absl::StrCat("cannot open '", path, "': ", std::strerror(errno)));
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) return absl::DataLossError(absl::StrCat("error reading '", path, "'"));
-  return std::move(buffer).str();
+  absl::StatusOr<std::string> contents = ReadRegularFile(path, limits.max_file_bytes);
+  if (!contents.ok() || !absl::EndsWith(path, ".gz")) return contents;
+  return Inflate(path, *contents, limits.max_decompressed_bytes);
 }
 
 absl::Status WriteFile(absl::string_view path_view, absl::string_view contents) {

@@ -1,8 +1,17 @@
 // Whole-file reads and writes with Status errors. Files whose name ends in
 // ".gz" are transparently decompressed, so golden scenarios can be stored
 // compressed in the repository and read by the same code as plain ones.
+//
+// Reads are bounded: only regular files are read (a FIFO, a device such as
+// /dev/zero or a directory is refused before it is opened, so nothing
+// blocks or reads forever), a file larger than the cap is refused from its
+// size, and a .gz file is inflated incrementally and abandoned as soon as
+// its output passes the decompressed cap (a small gzip bomb costs at most
+// the cap). Limits are refused with InvalidArgument naming the file, the
+// figure and the limit.
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include "absl/status/statusor.h"
@@ -10,7 +19,12 @@
 
 namespace neuroaction::io {
 
-absl::StatusOr<std::string> ReadFile(absl::string_view path);
+struct ReadLimits {
+  uint64_t max_file_bytes = uint64_t{64} << 20;          // bytes on disk
+  uint64_t max_decompressed_bytes = uint64_t{64} << 20;  // bytes a .gz inflates to
+};
+
+absl::StatusOr<std::string> ReadFile(absl::string_view path, const ReadLimits& limits = {});
 
 // Writes atomically: to a temporary file beside `path`, then renamed over it.
 absl::Status WriteFile(absl::string_view path, absl::string_view contents);

@@ -16,5 +16,5 @@ neuroaction_strict(neuroaction_policy)
 target_include_directories(neuroaction_policy PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(neuroaction_policy
   PUBLIC Eigen3::Eigen absl::status absl::statusor absl::strings
-  PRIVATE nlohmann_json::nlohmann_json)
+  PRIVATE neuroaction_io nlohmann_json::nlohmann_json)
 

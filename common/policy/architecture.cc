@@ -4,6 +4,8 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
+#include "common/io/excerpt.h"
+#include "common/io/json_reader.h"
 #include "nlohmann/json.hpp"
 
 namespace neuroaction::policy {
@@ -90,10 +92,13 @@ absl::StatusOr<int> ReadPositiveInt(const nlohmann::json& object, const char* ke
 }  // namespace
 
 absl::StatusOr<PolicyArchitecture> ArchitectureFromJson(std::string_view text) {
-  nlohmann::json json = nlohmann::json::parse(text.begin(), text.end(), nullptr, false);
-  if (json.is_discarded() || !json.is_object()) {
+  absl::StatusOr<nlohmann::json> document =
+      io::ParseJson(absl::string_view(text.data(), text.size()), "architecture");
+  if (!document.ok()) return document.status();
+  nlohmann::json json = *std::move(document);
+  if (!json.is_object()) {
     return absl::InvalidArgumentError(
-        absl::StrCat("architecture is not a JSON object: '", std::string(text), "'"));
+        absl::StrCat("architecture is not a JSON object: '", io::Excerpt(json.dump()), "'"));
   }
   PolicyArchitecture architecture;
   absl::StatusOr<int> observation_size = ReadPositiveInt(json, "observation_size");

@@ -7,6 +7,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
+#include "common/io/json_reader.h"
 #include "nlohmann/json.hpp"
 
 namespace neuroaction::policy {
@@ -141,10 +142,10 @@ std::string ParameterLayout::ToJson() const {
 }
 
 absl::StatusOr<ParameterLayout> ParameterLayout::FromJson(std::string_view text) {
-  nlohmann::json json = nlohmann::json::parse(text.begin(), text.end(), nullptr, false);
-  if (json.is_discarded() || !json.is_object()) {
-    return absl::InvalidArgumentError("layout is not a JSON object");
-  }
+  absl::StatusOr<nlohmann::json> parsed = io::ParseJson(absl::string_view(text.data(), text.size()), "layout");
+  if (!parsed.ok()) return parsed.status();
+  const nlohmann::json json = *std::move(parsed);
+  if (!json.is_object()) return absl::InvalidArgumentError("layout is not a JSON object");
   auto tensors = json.find("tensors");
   if (tensors == json.end() || !tensors->is_array()) {
     return absl::InvalidArgumentError("layout JSON lacks a 'tensors' array");

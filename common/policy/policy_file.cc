@@ -13,6 +13,7 @@
 
 #include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
+#include "common/io/file.h"
 #include "common/policy/layout.h"
 #include "common/policy/safetensors.h"
 
@@ -24,6 +25,9 @@ constexpr char kFormatKey[] = "format";
 constexpr char kArchitectureKey[] = "architecture";
 constexpr char kLayoutKey[] = "layout";
 constexpr int64_t kMaxInferredWidth = int64_t{1} << 30;
+// 256 M float32 weights; an architecture within the experiment's limits
+// (layers of at most 4096) is far below it.
+constexpr uint64_t kMaxPolicyFileBytes = uint64_t{1} << 30;
 
 const SafetensorsTensor* FindTensor(const SafetensorsContents& contents, std::string_view name) {
   for (const SafetensorsTensor& tensor : contents.tensors) {
@@ -214,13 +218,9 @@ absl::Status WritePolicyFile(const std::string& path, const MlpPolicy& policy) {
 
 absl::StatusOr<MlpPolicy> ReadPolicyFile(const std::string& path,
                                          const std::optional<PolicyArchitecture>& expected) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    return absl::NotFoundError(
-        absl::StrCat("cannot open policy file '", path, "': ", std::strerror(errno)));
-  }
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) return absl::InternalError(absl::StrCat("cannot read policy file '", path, "'"));
+  absl::StatusOr<std::string> read = io::ReadFile(path, io::ReadLimits{.max_file_bytes = kMaxPolicyFileBytes});
+  if (!read.ok()) return read.status();
+  const std::string& bytes = *read;
   absl::StatusOr<MlpPolicy> policy = PolicyFromSafetensors(bytes, expected);
   if (!policy.ok()) {
     return absl::Status(policy.status().code(),

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "absl/strings/str_cat.h"
+#include "common/io/json_reader.h"
 #include "common/policy/layout.h"
 #include "nlohmann/json.hpp"
 
@@ -200,9 +201,11 @@ absl::StatusOr<SafetensorsContents> ParseSafetensors(std::string_view bytes) {
   if (header_text.empty() || header_text.front() != '{') {
     return absl::InvalidArgumentError("safetensors header does not begin with '{'");
   }
-  const nlohmann::json header =
-      nlohmann::json::parse(header_text.begin(), header_text.end(), nullptr, false);
-  if (header.is_discarded() || !header.is_object()) {
+  absl::StatusOr<nlohmann::json> parsed =
+      io::ParseJson(absl::string_view(header_text.data(), header_text.size()), "safetensors header");
+  if (!parsed.ok()) return parsed.status();
+  const nlohmann::json& header = *parsed;
+  if (!header.is_object()) {
     return absl::InvalidArgumentError(
         absl::StrCat("safetensors header (", header_length, " bytes) is not a JSON object"));
   }

@@ -4,13 +4,13 @@
 
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
+#include "common/io/excerpt.h"
 
 namespace neuroaction::scenario {
 
 std::string Abbreviate(const nlohmann::json& value) {
-  std::string text = value.dump();
-  if (text.size() > 60) text = text.substr(0, 57) + "...";
-  return text;
+  if (value.is_string()) return absl::StrCat("\"", io::Excerpt(value.get_ref<const std::string&>()), "\"");
+  return io::Excerpt(value.dump());
 }
 
 absl::Status Field::Error(const std::string& expected) const {
@@ -65,15 +65,6 @@ absl::Status Field::ExpectArray(int size) const {
 absl::Status Field::ExpectObject() const {
   if (!value.is_object()) return Error("an object");
   return absl::OkStatus();
-}
-
-absl::StatusOr<nlohmann::json> ParseJson(const std::string& text, const std::string& source) {
-  nlohmann::json parsed = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
-  if (parsed.is_discarded()) {
-    return absl::InvalidArgumentError(
-        absl::StrCat(source, ": not valid JSON (malformed or truncated; ", text.size(), " bytes read)"));
-  }
-  return parsed;
 }
 
 }  // namespace neuroaction::scenario

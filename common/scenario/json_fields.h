@@ -30,9 +30,8 @@ struct Field {
   absl::Status Error(const std::string& expected) const;
 };
 
-// A short rendering of a JSON value for error messages.
+// A short rendering of a JSON value for error messages (an excerpt of its
+// text, common/io/excerpt.h).
 std::string Abbreviate(const nlohmann::json& value);
-
-absl::StatusOr<nlohmann::json> ParseJson(const std::string& text, const std::string& source);
 
 }  // namespace neuroaction::scenario

@@ -2,7 +2,7 @@
 
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
-#include "common/io/file.h"
+#include "common/io/json_reader.h"
 #include "common/random/uint128.h"
 #include "common/scenario/config_json.h"
 #include "common/scenario/json_fields.h"
@@ -331,8 +331,7 @@ json StepRecord(const highway::Env& env, const highway::StepResult& result, int 
 }
 
 absl::StatusOr<Scenario> LoadScenario(const std::string& path) {
-  NA_ASSIGN_OR_RETURN(text, io::ReadFile(path));
-  NA_ASSIGN_OR_RETURN(document, ParseJson(text, path));
+  NA_ASSIGN_OR_RETURN(document, io::ReadJsonFile(path));
   const Field root{document, ""};
   if (absl::Status s = root.ExpectObject(); !s.ok()) {
     return absl::InvalidArgumentError(absl::StrCat(path, ": expected a scenario object"));

@@ -123,7 +123,11 @@ TEST_F(HighwayCli, MalformedAndTruncatedScenariosAreRejected) {
   Write("truncated.json", text.substr(0, text.size() / 2));
   CommandResult run = RunTool("highway replay --scenario " + Path("truncated.json") + " --out " + Path("r.json"));
   EXPECT_NE(run.exit_code, 0);
-  EXPECT_NE(run.err.find("not valid JSON (malformed or truncated"), std::string::npos) << Output(run);
+  // The reader stops at the end of the input and says where that is.
+  EXPECT_NE(run.err.find("truncated.json: line 1, column " + std::to_string(text.size() / 2 + 1) +
+                         ": syntax error while parsing"),
+            std::string::npos)
+      << Output(run);
 
   nlohmann::json scenario = nlohmann::json::parse(text);
   scenario["initial"]["vehicles"][3]["position"] = "abc";

@@ -187,7 +187,7 @@ TEST(PolicyFileTest, BadHeaderLengthIsRejected) {
 }
 
 TEST(PolicyFileTest, MalformedHeadersAreRejected) {
-  ExpectRejected(HandBuiltFile("{\"a\":", ""), "not a JSON object");
+  ExpectRejected(HandBuiltFile("{\"a\":", ""), "safetensors header: line 1, column 6: syntax error while parsing value");
   ExpectRejected(HandBuiltFile("[1,2]", ""), "'{'");
   ExpectRejected(HandBuiltFile(R"({"__metadata__":{"format":3}})", ""), "expected a string");
   ExpectRejected(HandBuiltFile(R"({"action_net.bias":{"dtype":"F33","shape":[2],"data_offsets":[0,8]}})",

@@ -18,10 +18,10 @@
 #include "tools/neuroaction/flags.h"
 #include "common/highway/env.h"
 #include "common/io/file.h"
+#include "common/io/json_reader.h"
 #include "common/random/numpy_generator.h"
 #include "common/render/episode_render.h"
 #include "common/scenario/config_json.h"
-#include "common/scenario/json_fields.h"
 #include "common/scenario/scene_json.h"
 #include "nlohmann/json.hpp"
 
@@ -48,9 +48,7 @@ absl::StatusOr<highway::EnvConfig> ConfigFromFlags() {
   }
   const std::string path = absl::GetFlag(FLAGS_config);
   if (path.empty()) return *base;
-  absl::StatusOr<std::string> text = io::ReadFile(path);
-  if (!text.ok()) return text.status();
-  absl::StatusOr<nlohmann::json> dict = scenario::ParseJson(*text, path);
+  absl::StatusOr<nlohmann::json> dict = io::ReadJsonFile(path);
   if (!dict.ok()) return dict.status();
   absl::StatusOr<highway::EnvConfig> config = scenario::ParseEnvConfig(*dict, *base);
   if (!config.ok()) return absl::InvalidArgumentError(absl::StrCat(path, ": ", config.status().message()));

@@ -1,0 +1,2 @@
+find_package(ZLIB REQUIRED)
+neuroaction_test(io_test SOURCES file_test.cc json_reader_test.cc LIBS neuroaction_io ZLIB::ZLIB)
