@@ -87,7 +87,7 @@ TEST_F(ExperimentCliTest, BadSuitesExitWithUsageErrors) {
   EXPECT_EQ(RunTool("experiment --out " + Path("out")).exit_code, 2);
   const CommandResult help = RunTool("--help");
   EXPECT_NE(help.out.find("--suite"), std::string::npos);
-  EXPECT_NE(help.out.find("--local_workers"), std::string::npos);
+  EXPECT_NE(help.out.find("--local-workers=0"), std::string::npos) << help.out;
 }
 
 }  // namespace

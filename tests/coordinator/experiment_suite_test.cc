@@ -43,7 +43,9 @@ constexpr char kTinySuite[] = R"({"name": "tiny", "seed": 7, "runs": 2, "algorit
 class ExperimentSuiteTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    directory_ = fs::path(::testing::TempDir()) / "experiment_suite_test";
+    // One directory per test: ctest runs the tests of this file in parallel.
+    directory_ = fs::path(::testing::TempDir()) /
+                 (std::string("experiment_suite_test.") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(directory_);
   }
   void TearDown() override { fs::remove_all(directory_); }
