@@ -305,10 +305,11 @@ TEST_F(WorkerProcessTest, ReflectionListsTheServicesAndDescribesTheWorker) {
 }
 
 TEST_F(WorkerProcessTest, SigtermFinishesTheBatchInFlightThenExitsZero) {
-  // About a second of episodes on two threads.
-  const Eigen::MatrixXd decisions = problem::testing::UniformDecisions(100, dimension_, 8);
+  // 8,000 episodes: seconds on two idle cores, so SIGTERM 300 ms in always
+  // finds the batch in flight (100 x 3 episodes finished first on an idle machine).
+  const Eigen::MatrixXd decisions = problem::testing::UniformDecisions(1000, dimension_, 8);
   const v1::EvaluateRequest request =
-      MakeRequest(spec_, decisions, [](int) { return std::vector<uint64_t>{21, 22, 23}; });
+      MakeRequest(spec_, decisions, [](int) { return std::vector<uint64_t>{21, 22, 23, 24, 25, 26, 27, 28}; });
   std::atomic<bool> done = false;
   v1::EvaluateResponse response;
   grpc::Status status;
@@ -325,7 +326,7 @@ TEST_F(WorkerProcessTest, SigtermFinishesTheBatchInFlightThenExitsZero) {
   client.join();
   EXPECT_TRUE(in_flight) << "the batch was answered before SIGTERM; make it larger";
   EXPECT_TRUE(status.ok()) << status.error_message();
-  EXPECT_EQ(response.results_size(), 100);
+  EXPECT_EQ(response.results_size(), 1000);
   EXPECT_GT(answered, signalled);
   EXPECT_EQ(worker_.WaitForExit(std::chrono::seconds(30)), std::optional<int>(0)) << worker_.Stderr();
   EXPECT_NE(worker_.Stderr().find("finishing in-flight batches"), std::string::npos) << worker_.Stderr();
