@@ -24,3 +24,5 @@ neuroaction_strict(neuroaction-coordinator)
 target_link_libraries(neuroaction-coordinator PRIVATE
   neuroaction_coordinator neuroaction_problem_local neuroaction_cli absl::flags absl::strings
   spdlog::spdlog)
+
+add_subdirectory(report)

@@ -20,6 +20,8 @@ if [ "${1:-}" != --build-only ]; then
     podman podman-compose runc netavark aardvark-dns iptables debootstrap
     slurmctld slurmd slurm-client munge
     python3-kubernetes
+    # `neuroaction report` draws its plots with gnuplot's pngcairo terminal.
+    gnuplot-nox
   )
   # `kubectl kustomize` renders deploy/k8s; any kubectl will do, Debian's
   # kubernetes-client when there is none (it conflicts with other kubectl packages).

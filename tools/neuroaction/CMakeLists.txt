@@ -8,10 +8,14 @@ add_executable(neuroaction
   hv_command.cc
   stats_command.cc
   experiment_command.cc
+  env_flags.cc
+  report_command.cc
+  select_command.cc
+  drive_command.cc
 )
 neuroaction_strict(neuroaction)
 target_include_directories(neuroaction PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(neuroaction PRIVATE
-  neuroaction_coordinator neuroaction_problem_local neuroaction_scenario neuroaction_render neuroaction_moea neuroaction_metrics neuroaction_io
+  neuroaction_report neuroaction_coordinator neuroaction_problem_local neuroaction_problem neuroaction_policy neuroaction_scenario neuroaction_render neuroaction_moea neuroaction_metrics neuroaction_io
   neuroaction_cli absl::flags absl::strings absl::status absl::statusor spdlog::spdlog
   nlohmann_json::nlohmann_json Threads::Threads)

@@ -13,5 +13,8 @@ int RunMoeaCommand(const std::vector<std::string>& args);
 int RunHvCommand(const std::vector<std::string>& args);
 int RunStatsCommand(const std::vector<std::string>& args);
 int RunExperimentCommand(const std::vector<std::string>& args);
+int RunReportCommand(const std::vector<std::string>& args);
+int RunSelectCommand(const std::vector<std::string>& args);
+int RunDriveCommand(const std::vector<std::string>& args);
 
 }  // namespace neuroaction::cli

@@ -10,7 +10,8 @@ ABSL_FLAG(std::string, config, "", "highway-env config dict as a JSON file (high
 
 ABSL_FLAG(std::string, scenario, "", "Golden-format scenario JSON file (highway replay).");
 ABSL_FLAG(std::string, preset, "highway-v0", "Environment preset: highway-v0 or highway-fast-v0.");
-ABSL_FLAG(std::string, policy, "idle", "Benchmark policy: idle, random or faster (highway bench).");
+ABSL_FLAG(std::string, policy, "",
+          "Benchmark policy: idle (default), random or faster (highway bench); a policy file, .safetensors (drive).");
 ABSL_FLAG(int, episodes, 100, "Number of episodes (highway bench).");
 ABSL_FLAG(std::string, actions, "random",
           "Comma-separated actions 0..4, or 'random' (highway render).");
@@ -30,3 +31,14 @@ ABSL_FLAG(int, local_workers, 0,
 
 ABSL_FLAG(std::string, a, "", "File with sample A, one number a line (stats).");
 ABSL_FLAG(std::string, b, "", "File with sample B, one number a line (stats).");
+
+ABSL_FLAG(bool, knee, false, "Select the knee of the front (select).");
+ABSL_FLAG(std::string, prefer, "",
+          "Select by weights of normalised objectives, e.g. speed=0.7,right_lane=0.3 (select).");
+ABSL_FLAG(std::string, max, "", "Keep only policies with these objectives at most, e.g. collision=0 (select).");
+ABSL_FLAG(std::string, on, "test", "Objective set a choice is made on: test or train (select).");
+
+ABSL_FLAG(std::string, seeds, "", "Episode seeds S1,S2,... to drive (drive).");
+ABSL_FLAG(std::string, test_seeds, "",
+          "Run directory whose test seeds, env and objectives to drive on (drive).");
+ABSL_FLAG(std::string, render, "", "Directory for a frame strip of each driven episode, seed-<S>.png (drive).");

@@ -37,6 +37,17 @@ ABSL_DECLARE_FLAG(std::string, ref);
 ABSL_DECLARE_FLAG(std::string, suite);
 ABSL_DECLARE_FLAG(int, local_workers);
 
+// select
+ABSL_DECLARE_FLAG(bool, knee);
+ABSL_DECLARE_FLAG(std::string, prefer);
+ABSL_DECLARE_FLAG(std::string, max);
+ABSL_DECLARE_FLAG(std::string, on);
+
+// drive (and --policy, --preset, --config)
+ABSL_DECLARE_FLAG(std::string, seeds);
+ABSL_DECLARE_FLAG(std::string, test_seeds);
+ABSL_DECLARE_FLAG(std::string, render);
+
 // stats
 ABSL_DECLARE_FLAG(std::string, a);
 ABSL_DECLARE_FLAG(std::string, b);

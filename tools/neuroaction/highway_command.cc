@@ -15,6 +15,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_split.h"
 #include "tools/neuroaction/commands.h"
+#include "tools/neuroaction/env_flags.h"
 #include "tools/neuroaction/flags.h"
 #include "common/highway/env.h"
 #include "common/io/file.h"
@@ -36,23 +37,6 @@ int Fail(const absl::Status& status) {
 absl::Status RequireFlag(const std::string& value, const char* flag) {
   if (value.empty()) return absl::InvalidArgumentError(absl::StrCat("--", flag, " is required"));
   return absl::OkStatus();
-}
-
-// --preset and --config together: the config dict's keys apply on top of the preset.
-absl::StatusOr<highway::EnvConfig> ConfigFromFlags() {
-  const std::string preset = absl::GetFlag(FLAGS_preset);
-  const std::optional<highway::EnvConfig> base = highway::PresetConfig(preset);
-  if (!base) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("--preset=", preset, ": unknown preset, expected highway-v0 or highway-fast-v0"));
-  }
-  const std::string path = absl::GetFlag(FLAGS_config);
-  if (path.empty()) return *base;
-  absl::StatusOr<nlohmann::json> dict = io::ReadJsonFile(path);
-  if (!dict.ok()) return dict.status();
-  absl::StatusOr<highway::EnvConfig> config = scenario::ParseEnvConfig(*dict, *base);
-  if (!config.ok()) return absl::InvalidArgumentError(absl::StrCat(path, ": ", config.status().message()));
-  return config;
 }
 
 absl::StatusOr<uint64_t> SeedFromFlags(bool required) {
@@ -97,7 +81,7 @@ absl::StatusOr<SceneRequest> SceneRequestFromFlags() {
   absl::StatusOr<uint64_t> seed = SeedFromFlags(/*required=*/true);
   if (!seed.ok()) return seed.status();
   request.seed = *seed;
-  absl::StatusOr<highway::EnvConfig> config = ConfigFromFlags();
+  absl::StatusOr<highway::EnvConfig> config = EnvConfigFromFlags();
   if (!config.ok()) return config.status();
   request.config = *std::move(config);
   return request;
@@ -149,7 +133,8 @@ BenchTotals RunEpisodes(const highway::EnvConfig& config, BenchPolicy policy, ui
 }
 
 int Bench() {
-  const std::string policy_name = absl::GetFlag(FLAGS_policy);
+  // --policy is shared with `drive` (a policy file there); bench's default is idle.
+  const std::string policy_name = absl::GetFlag(FLAGS_policy).empty() ? "idle" : absl::GetFlag(FLAGS_policy);
   BenchPolicy policy;
   if (policy_name == "idle") {
     policy = BenchPolicy::kIdle;
@@ -169,7 +154,7 @@ int Bench() {
   }
   absl::StatusOr<uint64_t> seed = SeedFromFlags(/*required=*/false);
   if (!seed.ok()) return Fail(seed.status());
-  absl::StatusOr<highway::EnvConfig> config = ConfigFromFlags();
+  absl::StatusOr<highway::EnvConfig> config = EnvConfigFromFlags();
   if (!config.ok()) return Fail(config.status());
 
   std::vector<BenchTotals> per_thread(static_cast<size_t>(threads));

@@ -21,7 +21,10 @@ constexpr char kUsage[] =
     "             --generations G --seed S --out FRONT.csv\n"
     "  hv --ref r1,r2,... FILE.csv\n"
     "  stats --a FILE --b FILE\n"
-    "  experiment --suite paper|smoke|large|FILE.json --out DIR [--local-workers N]\n";
+    "  experiment --suite paper|smoke|large|FILE.json --out DIR [--local-workers N]\n"
+    "  report DIR\n"
+    "  select DIR --knee | --prefer speed=0.7,right_lane=0.3 | --max collision=0 [--on test|train]\n"
+    "  drive --policy FILE.safetensors --seeds S1,S2,...|--test-seeds RUN_DIR [--render OUT]\n";
 
 }  // namespace
 
@@ -40,6 +43,9 @@ int main(int argc, char** argv) {
   if (command == "hv") return neuroaction::cli::RunHvCommand(rest);
   if (command == "stats") return neuroaction::cli::RunStatsCommand(rest);
   if (command == "experiment") return neuroaction::cli::RunExperimentCommand(rest);
+  if (command == "report") return neuroaction::cli::RunReportCommand(rest);
+  if (command == "select") return neuroaction::cli::RunSelectCommand(rest);
+  if (command == "drive") return neuroaction::cli::RunDriveCommand(rest);
   std::fprintf(stderr, "neuroaction: unknown subcommand '%s'\n\n%s", command.c_str(), kUsage);
   return 2;
 }
