@@ -5,9 +5,11 @@
 // cannot run a container.
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "gtest/gtest.h"
 #include "tests/deploy/deploy_support.h"
@@ -91,6 +93,91 @@ TEST_F(ContainerTest, TheImagesEmbeddedCoordinatorGivesTheHostsFront) {
   EXPECT_EQ(Podman("podman volume rm " + volume).exit_code, 0);
   ASSERT_EQ(run.exit_code, 0) << run.err;
   neuroaction::testing::ExpectSameResult(Path("container"), Path("embedded"));
+}
+
+// The compose cluster as a user brings it up: the coordinator finds the three
+// worker replicas by their service name (aardvark-dns answers "worker" with
+// every replica's address) and the run equals the embedded one.
+class ComposeTest : public ContainerTest {
+ protected:
+  void SetUp() override {
+    if (const std::string missing = neuroaction::testing::DistributedModeMissing(); !missing.empty()) {
+      BinaryTest::SetUp();
+      GTEST_SKIP() << missing;
+    }
+    ContainerTest::SetUp();
+    if (IsSkipped() || HasFatalFailure()) return;
+    project_ = "natest" + std::to_string(::getpid());
+    compose_ = "podman-compose -f " + kSourceDir + "/deploy/docker-compose.yml -p " + project_ + " ";
+  }
+
+  void TearDown() override {
+    if (!project_.empty()) {
+      Podman(compose_ + "down -t 0 -v");
+      Podman("podman network rm -f " + project_ + "_default");
+      EXPECT_EQ(Podman("podman ps -aq --filter label=io.podman.compose.project=" + project_).out, "")
+          << "containers left behind";
+      EXPECT_NE(Podman("podman network exists " + project_ + "_default").exit_code, 0) << "network left behind";
+      EXPECT_NE(Podman("podman volume exists " + project_ + "_runs").exit_code, 0) << "volume left behind";
+    }
+    ContainerTest::TearDown();
+  }
+
+  // The containers' one-line answer to a podman command, trailing newline removed.
+  std::string Line(const std::string& command) const {
+    std::string out = Podman(command).out;
+    while (!out.empty() && out.back() == '\n') out.pop_back();
+    return out;
+  }
+
+  std::string project_;
+  std::string compose_;
+};
+
+TEST_F(ComposeTest, ThreeWorkerReplicasFoundByServiceNameGiveTheEmbeddedFront) {
+  const std::string config = Write("small.json", neuroaction::testing::kDeploySmallRun);
+  const CommandResult embedded = RunBinary("neuroaction-coordinator", "--config " + config + " --out " + Path("embedded"));
+  ASSERT_EQ(embedded.exit_code, 0) << embedded.err;
+
+  const int status_port = neuroaction::testing::FreePortRange(1);
+  const std::string variables = "NEUROACTION_IMAGE=" + image_ + " NEUROACTION_CONFIG=" + config +
+                                " NEUROACTION_RUN=compose NEUROACTION_STATUS_PORT=" + std::to_string(status_port) + " ";
+  // podman-compose exits 0 whatever happened to the containers: podman is asked.
+  const CommandResult up = Podman(variables + compose_ + "up -d");
+  const std::string coordinator = project_ + "_coordinator_1";
+  const std::string exit_code = Line("timeout 180 podman wait " + coordinator);
+  const std::string log = Podman("podman logs " + coordinator).err;
+  ASSERT_EQ(exit_code, "0") << up.out << up.err << "\n" << log;
+
+  // Three running workers, all of them the answer to the service name, all of
+  // them used by the coordinator.
+  std::vector<std::string> worker_addresses;
+  std::string workers;
+  for (int i = 1; i <= 3; ++i) workers += " " + project_ + "_worker_" + std::to_string(i);
+  std::istringstream states(Podman(
+      "podman inspect --format '{{.State.Status}} {{range .NetworkSettings.Networks}}{{.IPAddress}}{{end}}'" + workers).out);
+  for (std::string state, address; states >> state >> address;) {
+    EXPECT_EQ(state, "running") << address;
+    EXPECT_NE(log.find(address + ":50051"), std::string::npos) << "the coordinator never named " << address << "\n" << log;
+    worker_addresses.push_back(address);
+  }
+  EXPECT_EQ(worker_addresses.size(), 3u);
+  std::vector<std::string> resolved;
+  std::istringstream answer(Podman("podman exec " + project_ + "_worker_1 getent ahostsv4 worker").out);
+  for (std::string line; std::getline(answer, line);) {
+    const std::string address = line.substr(0, line.find(' '));
+    if (std::find(resolved.begin(), resolved.end(), address) == resolved.end()) resolved.push_back(address);
+  }
+  std::sort(resolved.begin(), resolved.end());
+  std::sort(worker_addresses.begin(), worker_addresses.end());
+  EXPECT_EQ(resolved, worker_addresses);
+  // The compose file's health check, run now (podman schedules it with systemd
+  // timers, which a machine without systemd lacks).
+  const CommandResult health = Podman("podman healthcheck run " + project_ + "_worker_1");
+  EXPECT_EQ(health.exit_code, 0) << health.out << health.err;
+
+  ASSERT_EQ(Podman("podman cp " + coordinator + ":/runs/compose " + Path("compose")).exit_code, 0);
+  neuroaction::testing::ExpectSameResult(Path("compose"), Path("embedded"));
 }
 
 }  // namespace

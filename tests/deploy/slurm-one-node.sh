@@ -37,6 +37,11 @@ start() {
   for tool in munged slurmctld slurmd sinfo setpriv; do
     command -v "$tool" >/dev/null || { echo "$0: $tool is not installed (deploy/install-deps.sh)" >&2; exit 1; }
   done
+  # A Unix socket's path has at most 107 bytes.
+  if [ ${#dir} -gt 80 ]; then
+    echo "$0: DIR $dir is too long for munged's socket path (at most 80 characters)" >&2
+    exit 2
+  fi
   mkdir -p "$dir"/{munge,state,spool,log}
   chmod 755 "$dir"
   : >"$dir/pids"

@@ -5,6 +5,8 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <thread>
@@ -36,7 +38,10 @@ class SlurmTest : public neuroaction::testing::BinaryTest {
     }
     const int daemon_ports = neuroaction::testing::FreePortRange(2);
     ASSERT_NE(daemon_ports, 0) << "no two free ports for slurmctld and slurmd";
-    cluster_ = Path("slurm");
+    // Short, for munged's socket path (at most 107 bytes).
+    char cluster[] = "/tmp/neuroaction-slurm-XXXXXX";
+    ASSERT_NE(::mkdtemp(cluster), nullptr);
+    cluster_ = cluster;
     started_ = true;
     const CommandResult up = RunShell(kHarness + " start " + cluster_ + " " + std::to_string(daemon_ports) + " " +
                                       std::to_string(daemon_ports + 1));
@@ -48,6 +53,8 @@ class SlurmTest : public neuroaction::testing::BinaryTest {
       const CommandResult down = RunShell(kHarness + " stop " + cluster_);
       EXPECT_EQ(down.exit_code, 0) << down.err;
       EXPECT_FALSE(fs::exists(cluster_ + "/pids")) << "a daemon was not stopped";
+      if (HasFailure()) std::fprintf(stderr, "%s", neuroaction::testing::ReadText(cluster_ + "/log/slurmctld.log").c_str());
+      fs::remove_all(cluster_);
     }
     BinaryTest::TearDown();
   }
