@@ -46,13 +46,18 @@ inline void ExpectSameResult(const std::filesystem::path& deployed, const std::f
 inline std::string DistributedModeMissing() {
   const std::filesystem::path bin = NEUROACTION_BIN_DIR;
   if (!std::filesystem::exists(bin / "neuroaction-worker")) return "build/bin/neuroaction-worker is not built";
+  const std::string coordinator = (bin / "neuroaction-coordinator").string();
+  const std::string command = coordinator + " --help 2>&1; " + coordinator + " --helpfull 2>&1";
   std::string help;
-  if (FILE* pipe = ::popen((bin / "neuroaction-coordinator").string().append(" --helpfull 2>&1").c_str(), "r")) {
+  if (FILE* pipe = ::popen(command.c_str(), "r")) {
     char buffer[4096];
     for (size_t n; (n = std::fread(buffer, 1, sizeof(buffer), pipe)) > 0;) help.append(buffer, n);
     ::pclose(pipe);
   }
-  if (help.find("--workers (") == std::string::npos) return "neuroaction-coordinator has no --workers flag yet";
+  // Our --help lists "--workers=..."; absl's own --helpfull "--workers (...".
+  if (help.find("--workers=") == std::string::npos && help.find("--workers (") == std::string::npos) {
+    return "neuroaction-coordinator has no --workers flag yet";
+  }
   return "";
 }
 

@@ -79,9 +79,10 @@ TEST_F(HealthCheckTest, BadUsageExitsTwo) {
   const CommandResult timeout = Health("--timeout 0s " + Address());
   EXPECT_EQ(timeout.exit_code, 2);
   EXPECT_EQ(timeout.err, "neuroaction-health: --timeout = 0: expected a positive duration\n");
-  const std::string help = Health("--help").out;
-  EXPECT_NE(help.find("--service"), std::string::npos) << help;
-  EXPECT_NE(help.find("--timeout"), std::string::npos) << help;
+  const CommandResult help = Health("--help");
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_NE(help.out.find("--service=\"\""), std::string::npos) << help.out;
+  EXPECT_NE(help.out.find("--timeout=2s"), std::string::npos) << help.out;
 }
 
 }  // namespace

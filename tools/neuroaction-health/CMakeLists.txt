@@ -8,4 +8,4 @@ target_link_libraries(neuroaction_health_check PUBLIC absl::status absl::statuso
 
 add_executable(neuroaction-health main.cc)
 neuroaction_strict(neuroaction-health)
-target_link_libraries(neuroaction-health PRIVATE neuroaction_health_check absl::flags absl::flags_parse absl::flags_usage absl::strings)
+target_link_libraries(neuroaction-health PRIVATE neuroaction_health_check neuroaction_cli absl::flags)

@@ -6,38 +6,30 @@
 //   neuroaction-health [--service NAME] [--timeout 2s] HOST:PORT
 #include <cstdio>
 #include <string>
-#include <vector>
 
 #include "absl/flags/flag.h"
-#include "absl/flags/parse.h"
-#include "absl/flags/usage.h"
-#include "absl/flags/usage_config.h"
-#include "absl/strings/match.h"
-#include "absl/strings/string_view.h"
 #include "absl/time/time.h"
+#include "common/cli/command_line.h"
 #include "tools/neuroaction-health/health_check.h"
 
 ABSL_FLAG(std::string, service, "", "Service to ask about; empty = the server as a whole");
 ABSL_FLAG(absl::Duration, timeout, absl::Seconds(2), "How long to wait for the answer (e.g. 500ms, 2s)");
 
-// --help lists the flags of this file.
-bool IsHealthFlagFile(absl::string_view filename) {
-  return absl::StrContains(filename, "tools/neuroaction-health/main.cc");
-}
+namespace {
+
+constexpr char kUsage[] =
+    "Asks a gRPC server's standard health service whether it serves.\n"
+    "  neuroaction-health [--service NAME] [--timeout 2s] HOST:PORT\n"
+    "Prints SERVING, NOT_SERVING, SERVICE_UNKNOWN or UNKNOWN; exit 0 only for SERVING.";
+
+}  // namespace
 
 int main(int argc, char** argv) {
-  absl::FlagsUsageConfig usage_config;
-  usage_config.contains_help_flags = IsHealthFlagFile;
-  usage_config.contains_helpshort_flags = IsHealthFlagFile;
-  absl::SetFlagsUsageConfig(usage_config);
-  absl::SetProgramUsageMessage(
-      "Asks a gRPC server's standard health service whether it serves.\n"
-      "  neuroaction-health [--service NAME] [--timeout 2s] HOST:PORT\n"
-      "Prints SERVING, NOT_SERVING, SERVICE_UNKNOWN or UNKNOWN; exit 0 only for SERVING.");
-  const std::vector<char*> positional = absl::ParseCommandLine(argc, argv);
-  if (positional.size() != 2) {
+  const neuroaction::cli::CommandLine command_line = neuroaction::cli::ParseCommandLine(argc, argv, kUsage);
+  if (command_line.exit_code) return *command_line.exit_code;
+  if (command_line.positional.size() != 2) {
     std::fprintf(stderr, "neuroaction-health: expected one HOST:PORT, got %zu arguments (see --help)\n",
-                 positional.size() - 1);
+                 command_line.positional.size() - 1);
     return 2;
   }
   const absl::Duration timeout = absl::GetFlag(FLAGS_timeout);
@@ -47,7 +39,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   const absl::StatusOr<neuroaction::health::ServingStatus> status =
-      neuroaction::health::CheckHealth(positional[1], absl::GetFlag(FLAGS_service), timeout);
+      neuroaction::health::CheckHealth(command_line.positional[1], absl::GetFlag(FLAGS_service), timeout);
   if (!status.ok()) {
     std::fprintf(stderr, "neuroaction-health: %s\n", status.status().ToString().c_str());
     return 1;
