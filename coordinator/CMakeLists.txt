@@ -19,6 +19,24 @@ target_link_libraries(neuroaction_coordinator
     absl::status absl::statusor
   PRIVATE neuroaction_policy neuroaction_scenario neuroaction_io absl::strings spdlog::spdlog)
 
+# The distributed mode: a problem::Evaluator on gRPC workers (scheduling,
+# worker tracking, discovery) and the coordinator's own service
+# (registration, heartbeat, status). Separate from neuroaction_coordinator so
+# that the generation loop never links gRPC.
+add_library(neuroaction_coordinator_remote
+  batch_scheduler.cc
+  worker_pool.cc
+  worker_client.cc
+  remote_evaluator.cc
+  worker_discovery.cc
+  coordinator_service.cc
+)
+neuroaction_strict(neuroaction_coordinator_remote)
+target_include_directories(neuroaction_coordinator_remote PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(neuroaction_coordinator_remote
+  PUBLIC neuroaction_problem neuroaction_proto_services gRPC::grpc++ Eigen3::Eigen absl::status absl::statusor
+  PRIVATE neuroaction_service neuroaction_wire neuroaction_policy absl::strings absl::str_format spdlog::spdlog)
+
 add_executable(neuroaction-coordinator main.cc)
 neuroaction_strict(neuroaction-coordinator)
 target_link_libraries(neuroaction-coordinator PRIVATE

@@ -8,3 +8,12 @@ endif()
 neuroaction_test(coordinator_morl_pg_run_test SOURCES morl_pg_run_test.cc LIBS neuroaction_coordinator neuroaction_problem_local neuroaction_io neuroaction_policy)
 neuroaction_test(coordinator_suite_config_test SOURCES suite_config_test.cc LIBS neuroaction_coordinator)
 neuroaction_test(coordinator_experiment_suite_test SOURCES experiment_suite_test.cc LIBS neuroaction_coordinator neuroaction_problem_local neuroaction_io)
+neuroaction_test(coordinator_batch_scheduler_test SOURCES batch_scheduler_test.cc LIBS neuroaction_coordinator_remote)
+neuroaction_test(coordinator_worker_pool_test SOURCES worker_pool_test.cc LIBS neuroaction_coordinator_remote)
+neuroaction_test(coordinator_worker_discovery_test SOURCES worker_discovery_test.cc LIBS neuroaction_coordinator_remote)
+# Against real neuroaction-worker processes (NEUROACTION_BIN_DIR).
+neuroaction_test(coordinator_remote_evaluator_test SOURCES remote_evaluator_test.cc
+  LIBS neuroaction_coordinator_remote neuroaction_problem_local)
+if(TARGET neuroaction-worker)
+  add_dependencies(coordinator_remote_evaluator_test neuroaction-worker)
+endif()

@@ -1,11 +1,7 @@
-// What the deployment tests share: the small experiment they run, the check
-// that a deployed run's front equals the embedded run's, and free ports.
+// What the deployment tests share: the small experiment they run and the
+// check that a deployed run's front equals the embedded run's (free ports:
+// tests/support/ports.h).
 #pragma once
-
-#include <arpa/inet.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
-#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -14,6 +10,7 @@
 #include "gtest/gtest.h"
 #include "nlohmann/json.hpp"
 #include "tests/support/binary_test.h"
+#include "tests/support/ports.h"
 
 namespace neuroaction::testing {
 
@@ -59,32 +56,6 @@ inline std::string DistributedModeMissing() {
     return "neuroaction-coordinator has no --workers flag yet";
   }
   return "";
-}
-
-// True when a TCP listener could bind 127.0.0.1:port right now.
-inline bool PortIsFree(int port) {
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  if (fd < 0) return false;
-  sockaddr_in address{};
-  address.sin_family = AF_INET;
-  address.sin_port = htons(static_cast<uint16_t>(port));
-  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  const bool free = ::bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof(address)) == 0;
-  ::close(fd);
-  return free;
-}
-
-// The first of `count` consecutive free ports, searched from a start that
-// differs between processes (so that tests running at once rarely collide);
-// 0 if none is found.
-inline int FreePortRange(int count) {
-  const int start = 20000 + static_cast<int>(::getpid() % 2000) * 10;
-  for (int base = start; base + count < 60000; base += count) {
-    bool free = true;
-    for (int port = base; port < base + count && free; ++port) free = PortIsFree(port);
-    if (free) return base;
-  }
-  return 0;
 }
 
 }  // namespace neuroaction::testing

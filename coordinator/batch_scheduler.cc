@@ -1,0 +1,140 @@
+#include "coordinator/batch_scheduler.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+namespace neuroaction::coordinator {
+
+BatchScheduler::BatchScheduler(int64_t rows, int episodes_per_row, const SchedulerOptions& options)
+    : rows_(rows),
+      episodes_per_row_(std::max(1, episodes_per_row)),
+      options_(options),
+      copies_(static_cast<size_t>(rows), 0),
+      done_(static_cast<size_t>(rows), false),
+      results_(static_cast<size_t>(rows)) {
+  for (int64_t row = 0; row < rows; ++row) pending_.insert(pending_.end(), row);
+}
+
+int BatchScheduler::BatchSize(int threads, int live_threads, int max_rows) const {
+  threads = std::max(1, threads);
+  live_threads = std::max(threads, live_threads);
+  const double pending = static_cast<double>(pending_.size());
+  const int64_t share =
+      static_cast<int64_t>(std::ceil(pending * threads / (options_.guided_factor * live_threads)));
+  const int64_t floor = (static_cast<int64_t>(options_.min_episodes_per_thread) * threads + episodes_per_row_ - 1) /
+                        episodes_per_row_;
+  int64_t size = std::max({share, floor, int64_t{1}});
+  size = std::min({size, static_cast<int64_t>(pending_.size()), static_cast<int64_t>(options_.max_batch_rows),
+                   static_cast<int64_t>(std::max(1, max_rows))});
+  return static_cast<int>(size);
+}
+
+std::optional<BatchScheduler::Batch> BatchScheduler::Next(const std::string& worker, int threads, int live_threads,
+                                                          double seconds_per_row, int max_rows,
+                                                          Clock::time_point now) {
+  if (done()) return std::nullopt;
+  if (pending_.empty()) return Duplicate(worker, seconds_per_row, max_rows, now);
+  const int size = BatchSize(threads, live_threads, max_rows);
+  std::vector<int64_t> rows;
+  rows.reserve(static_cast<size_t>(size));
+  while (static_cast<int>(rows.size()) < size) {
+    rows.push_back(*pending_.begin());
+    pending_.erase(pending_.begin());
+  }
+  return Launch(worker, std::move(rows), /*duplicate=*/false, seconds_per_row, now);
+}
+
+std::optional<BatchScheduler::Batch> BatchScheduler::Duplicate(const std::string& worker, double seconds_per_row,
+                                                               int max_rows, Clock::time_point now) {
+  const InFlight* straggler = nullptr;
+  for (const auto& [id, batch] : batches_) {
+    if (batch.worker == worker || !batch.overdue_at || *batch.overdue_at > now) continue;
+    const bool copyable = std::any_of(batch.rows.begin(), batch.rows.end(), [&](int64_t row) {
+      return !done_[static_cast<size_t>(row)] && copies_[static_cast<size_t>(row)] < options_.max_copies;
+    });
+    if (!copyable) continue;
+    if (straggler == nullptr || *batch.overdue_at < *straggler->overdue_at) straggler = &batch;
+  }
+  if (straggler == nullptr) return std::nullopt;
+  std::vector<int64_t> rows;
+  for (int64_t row : straggler->rows) {
+    if (static_cast<int>(rows.size()) >= std::max(1, max_rows)) break;
+    if (!done_[static_cast<size_t>(row)] && copies_[static_cast<size_t>(row)] < options_.max_copies) {
+      rows.push_back(row);
+    }
+  }
+  return Launch(worker, std::move(rows), /*duplicate=*/true, seconds_per_row, now);
+}
+
+BatchScheduler::Batch BatchScheduler::Launch(const std::string& worker, std::vector<int64_t> rows, bool duplicate,
+                                             double seconds_per_row, Clock::time_point now) {
+  InFlight flight;
+  flight.worker = worker;
+  flight.sent = now;
+  if (seconds_per_row > 0) {
+    // Batches on one worker are answered one after another, so this one is
+    // expected once the rows already queued there are done too.
+    const double queued = static_cast<double>(rows_in_flight_on(worker) + static_cast<int64_t>(rows.size()));
+    const double expected = queued * seconds_per_row;
+    flight.overdue_at = now + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
+                                  options_.straggler_factor * expected + options_.straggler_slack_seconds));
+  }
+  for (int64_t row : rows) ++copies_[static_cast<size_t>(row)];
+  flight.rows = rows;
+  const uint64_t id = next_id_++;
+  batches_.emplace(id, std::move(flight));
+  return Batch{id, std::move(rows), duplicate};
+}
+
+int64_t BatchScheduler::Answer(uint64_t batch_id, std::vector<RowResult> results) {
+  auto it = batches_.find(batch_id);
+  if (it == batches_.end()) return 0;
+  int64_t completed = 0;
+  const std::vector<int64_t>& rows = it->second.rows;
+  for (size_t k = 0; k < rows.size(); ++k) {
+    const auto row = static_cast<size_t>(rows[k]);
+    --copies_[row];
+    if (done_[row] || k >= results.size()) continue;
+    done_[row] = true;
+    results_[row] = std::move(results[k]);
+    ++completed;
+  }
+  done_rows_ += completed;
+  batches_.erase(it);
+  return completed;
+}
+
+int64_t BatchScheduler::Fail(uint64_t batch_id) {
+  auto it = batches_.find(batch_id);
+  if (it == batches_.end()) return 0;
+  int64_t requeued = 0;
+  for (int64_t row : it->second.rows) {
+    const auto index = static_cast<size_t>(row);
+    if (--copies_[index] == 0 && !done_[index]) {
+      pending_.insert(row);
+      ++requeued;
+    }
+  }
+  batches_.erase(it);
+  return requeued;
+}
+
+int64_t BatchScheduler::rows_in_flight_on(const std::string& worker) const {
+  int64_t rows = 0;
+  for (const auto& [id, batch] : batches_) {
+    if (batch.worker == worker) rows += static_cast<int64_t>(batch.rows.size());
+  }
+  return rows;
+}
+
+std::optional<Clock::time_point> BatchScheduler::next_straggler_time(Clock::time_point now) const {
+  std::optional<Clock::time_point> earliest;
+  for (const auto& [id, batch] : batches_) {
+    if (!batch.overdue_at || *batch.overdue_at <= now) continue;
+    if (!earliest || *batch.overdue_at < *earliest) earliest = batch.overdue_at;
+  }
+  return earliest;
+}
+
+}  // namespace neuroaction::coordinator
