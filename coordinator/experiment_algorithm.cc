@@ -7,8 +7,8 @@
 
 namespace neuroaction::coordinator {
 
-absl::StatusOr<std::unique_ptr<moea::Algorithm>> MakeExperimentAlgorithm(const ExperimentSettings& settings,
-                                                                         uint64_t algorithm_seed) {
+absl::StatusOr<std::unique_ptr<moea::Algorithm>> MakeExperimentAlgorithm(
+    const ExperimentSettings& settings, uint64_t algorithm_seed, const Eigen::MatrixXd& initial_population) {
   const int64_t dimension = policy::ParameterCount(settings.problem.architecture);
   moea::AlgorithmSetup setup;
   setup.bounds.lower = Eigen::VectorXd::Constant(dimension, settings.lower_bound);
@@ -16,6 +16,7 @@ absl::StatusOr<std::unique_ptr<moea::Algorithm>> MakeExperimentAlgorithm(const E
   setup.num_objectives = problem::kObjectiveCount;
   setup.population_size = settings.population;
   setup.seed = algorithm_seed;
+  setup.initial_population = initial_population;
   absl::StatusOr<std::unique_ptr<moea::Algorithm>> algorithm =
       moea::MakeAlgorithm(settings.algorithm, setup, settings.algorithm_parameters);
   if (!algorithm.ok()) {

@@ -4,10 +4,10 @@
 #include <utility>
 
 #include "absl/strings/str_cat.h"
-#include "proto/moea_state.pb.h"
-#include "common/moea/state.h"
+#include "common/moea/algorithm_registry.h"
 #include "common/policy/bounds.h"
 #include "common/policy/initialization.h"
+#include "common/problem/objectives.h"
 #include "common/problem/problem_spec.h"
 #include "common/problem/seed_derivation.h"
 #include "coordinator/experiment_algorithm.h"
@@ -15,20 +15,28 @@
 namespace neuroaction::coordinator {
 namespace {
 
-// The Algorithm interface draws its own (uniform) initial batch. Replacing
-// the pending batch through SaveState / RestoreState swaps in SB3-initialised
-// policies without consuming anything else of the algorithm's state.
-absl::Status SeedInitialPopulation(moea::Algorithm& algorithm, const Eigen::MatrixXd& initial) {
-  absl::StatusOr<moea::DecisionMatrix> drawn = algorithm.Ask();
-  if (!drawn.ok()) return drawn.status();
-  if (drawn->rows() != initial.rows() || drawn->cols() != initial.cols()) {
-    return absl::InternalError(absl::StrCat("initial population is ", initial.rows(), " x ", initial.cols(),
-                                            ", the algorithm asked for ", drawn->rows(), " x ", drawn->cols()));
+// The experiment's algorithm with an SB3-initialised first batch of the
+// population size the algorithm uses (the registry's population rule).
+absl::StatusOr<std::unique_ptr<moea::Algorithm>> MakeLoopAlgorithm(const ExperimentSettings& settings) {
+  const moea::AlgorithmEntry* entry = moea::FindAlgorithm(settings.algorithm);
+  if (entry == nullptr) {
+    return absl::InvalidArgumentError(absl::StrCat("algorithm '", settings.algorithm, "' is not in the registry"));
   }
-  neuroaction::proto::AlgorithmState state;
-  if (absl::Status s = algorithm.SaveState(&state); !s.ok()) return s;
-  moea::ToProto(initial, state.mutable_pending());
-  return algorithm.RestoreState(state);
+  absl::StatusOr<int> population = moea::PopulationFor(*entry, settings.population, problem::kObjectiveCount);
+  if (!population.ok()) return population.status();
+  if (*population < 1 || *population > settings.evaluations) {
+    return absl::InternalError(absl::StrCat("algorithm ", settings.algorithm, " uses a population of ", *population,
+                                            " for a budget of ", settings.evaluations, " evaluations"));
+  }
+  absl::StatusOr<policy::DecisionBounds> bounds =
+      policy::UniformBounds(settings.problem.architecture, settings.lower_bound, settings.upper_bound);
+  if (!bounds.ok()) return bounds.status();
+  std::mt19937_64 init_rng(problem::DeriveSeed(settings.seed, problem::SeedStream::kInitialPopulation, 0, 0));
+  absl::StatusOr<Eigen::MatrixXd> initial =
+      policy::InitialPopulation(settings.problem.architecture, *bounds, *population, init_rng);
+  if (!initial.ok()) return initial.status();
+  return MakeExperimentAlgorithm(settings, problem::DeriveSeed(settings.seed, problem::SeedStream::kAlgorithm, 0, 0),
+                                 *initial);
 }
 
 }  // namespace
@@ -38,24 +46,8 @@ absl::StatusOr<std::unique_ptr<GenerationLoop>> GenerationLoop::Create(const Exp
   if (problem::ProblemSpecToJson(evaluator.spec()) != problem::ProblemSpecToJson(settings.problem)) {
     return absl::InvalidArgumentError("generation loop: the evaluator's problem differs from the experiment's");
   }
-  absl::StatusOr<std::unique_ptr<moea::Algorithm>> algorithm =
-      MakeExperimentAlgorithm(settings, problem::DeriveSeed(settings.seed, problem::SeedStream::kAlgorithm, 0, 0));
+  absl::StatusOr<std::unique_ptr<moea::Algorithm>> algorithm = MakeLoopAlgorithm(settings);
   if (!algorithm.ok()) return algorithm.status();
-  const int population = (*algorithm)->PopulationSize();
-  if (population < 1 || population > settings.evaluations) {
-    return absl::InternalError(absl::StrCat("algorithm ", settings.algorithm, " uses a population of ", population,
-                                            " for a budget of ", settings.evaluations, " evaluations"));
-  }
-
-  absl::StatusOr<policy::DecisionBounds> bounds =
-      policy::UniformBounds(settings.problem.architecture, settings.lower_bound, settings.upper_bound);
-  if (!bounds.ok()) return bounds.status();
-  std::mt19937_64 init_rng(problem::DeriveSeed(settings.seed, problem::SeedStream::kInitialPopulation, 0, 0));
-  absl::StatusOr<Eigen::MatrixXd> initial =
-      policy::InitialPopulation(settings.problem.architecture, *bounds, population, init_rng);
-  if (!initial.ok()) return initial.status();
-  if (absl::Status s = SeedInitialPopulation(**algorithm, *initial); !s.ok()) return s;
-
   return std::unique_ptr<GenerationLoop>(new GenerationLoop(settings, evaluator, *std::move(algorithm)));
 }
 
@@ -88,13 +80,12 @@ absl::StatusOr<GenerationRecord> GenerationLoop::RunGeneration() {
   moea::Evaluations told;
   told.objectives = std::move(evaluated->objectives);
   if (absl::Status s = algorithm_->Tell(*batch, told); !s.ok()) return s;
-  evaluations_ += batch->rows();
 
   absl::StatusOr<Front> front = CurrentFront();
   if (!front.ok()) return front.status();
   absl::StatusOr<double> hypervolume = FrontHypervolume(front->objectives, settings_.reference_point);
   if (!hypervolume.ok()) return hypervolume.status();
-  record.evaluations = evaluations_;
+  record.evaluations = algorithm_->EvaluationCount();
   record.hypervolume = *hypervolume;
   record.front_size = static_cast<int>(front->rows.size());
   record.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();

@@ -75,7 +75,6 @@ class GenerationLoop {
   std::unique_ptr<moea::Algorithm> algorithm_;
   int population_ = 0;
   int64_t planned_generations_ = 0;
-  int64_t evaluations_ = 0;
   std::vector<GenerationRecord> history_;
   std::chrono::steady_clock::time_point start_;
 };

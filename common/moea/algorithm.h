@@ -34,10 +34,17 @@ struct AlgorithmSetup {
   // nearest structured size instead (PopulationSize() tells).
   int population_size = 0;
   uint64_t seed = 0;
+  // The first batch Ask returns, one candidate per row inside the bounds; it
+  // must have PopulationSize() rows (checked by that Ask). Empty: the
+  // algorithm draws PopulationSize() uniform random points. Either way the
+  // algorithm's generator advances by the same uniform draws, so supplying
+  // the population changes the initial batch and nothing else of the run.
+  DecisionMatrix initial_population;
 };
 
 // Bounds well formed (see variation.h ValidateBounds), >= 1 objective,
-// population >= 2.
+// population >= 2, an initial population (when given) with one column per
+// variable and every entry finite and inside the bounds.
 absl::Status ValidateSetup(const AlgorithmSetup& setup);
 
 // One evaluated batch handed back through Tell. constraint_violation is
@@ -71,6 +78,11 @@ class Algorithm {
   // Number of candidates each Ask returns once initialised (may differ from the
   // requested population when it is tied to reference vectors).
   virtual int PopulationSize() const = 0;
+
+  // Completed Tell calls (the initial population is generation 1) and the
+  // candidates evaluated in them.
+  virtual int64_t Generation() const = 0;
+  virtual int64_t EvaluationCount() const = 0;
 
   // Everything needed to continue the run: restoring into a fresh object
   // built with the same params and continuing gives bit-identical batches

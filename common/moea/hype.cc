@@ -62,8 +62,11 @@ bool Hype::AdaptiveReference() const {
 
 absl::StatusOr<DecisionMatrix> Hype::OffspringBatch() {
   const int count = PopulationSize();
-  if (AdaptiveReference()) reference_ = MarginReference(objectives_);
-  absl::StatusOr<std::vector<double>> fitness = HypeFitness(objectives_, reference_, count, params_.fitness, rng());
+  const DecisionMatrix& parents = PopulationDecisions();
+  const Eigen::VectorXd& parent_violations = PopulationViolations();
+  if (AdaptiveReference()) reference_ = MarginReference(PopulationObjectives());
+  absl::StatusOr<std::vector<double>> fitness =
+      HypeFitness(PopulationObjectives(), reference_, count, params_.fitness, rng());
   if (!fitness.ok()) return fitness.status();
   const int pairs = (count + 1) / 2;
   std::vector<int> pool(static_cast<size_t>(2 * pairs));
@@ -71,14 +74,15 @@ absl::StatusOr<DecisionMatrix> Hype::OffspringBatch() {
     const int a = rng().UniformInt(count);
     const int b = rng().UniformInt(count);
     const bool a_wins =
-        violations_[a] < violations_[b] || (violations_[a] == violations_[b] && (*fitness)[a] >= (*fitness)[b]);
+        parent_violations[a] < parent_violations[b] ||
+        (parent_violations[a] == parent_violations[b] && (*fitness)[a] >= (*fitness)[b]);
     winner = a_wins ? a : b;
   }
-  DecisionMatrix children(count, decisions_.cols());
+  DecisionMatrix children(count, parents.cols());
   int next_row = 0;
   for (int p = 0; p < pairs; ++p) {
-    if (absl::Status s = AddMutatedCrossoverChildren(decisions_.row(pool[2 * p]).transpose(),
-                                                     decisions_.row(pool[2 * p + 1]).transpose(), setup().bounds,
+    if (absl::Status s = AddMutatedCrossoverChildren(parents.row(pool[2 * p]).transpose(),
+                                                     parents.row(pool[2 * p + 1]).transpose(), setup().bounds,
                                                      params_.crossover, params_.mutation, rng(), children, &next_row);
         !s.ok()) {
       return s;
@@ -90,9 +94,7 @@ absl::StatusOr<DecisionMatrix> Hype::OffspringBatch() {
 absl::Status Hype::Incorporate(const DecisionMatrix& candidates, const ObjectiveMatrix& objectives,
                                const Eigen::VectorXd& violations) {
   if (!initialized()) {
-    decisions_ = candidates;
-    objectives_ = objectives;
-    violations_ = violations;
+    AdoptBatch(candidates, objectives, violations);
     if (params_.reference_point.size() == 0) reference_ = MarginReference(objectives);
     return absl::OkStatus();
   }
@@ -150,9 +152,10 @@ absl::Status Hype::RestoreExtraState(const neuroaction::proto::AlgorithmState& s
     return absl::InvalidArgumentError(absl::StrCat("HypE: saved reference point has ", reference->size(),
                                                    " coordinates, expected ", setup().num_objectives));
   }
-  if (decisions_.rows() != 0 && decisions_.rows() != PopulationSize()) {
+  const Eigen::Index members = PopulationDecisions().rows();
+  if (members != 0 && members != PopulationSize()) {
     return absl::InvalidArgumentError(
-        absl::StrCat("HypE: saved population has ", decisions_.rows(), " members, expected ", PopulationSize()));
+        absl::StrCat("HypE: saved population has ", members, " members, expected ", PopulationSize()));
   }
   reference_ = *std::move(reference);
   return absl::OkStatus();

@@ -62,7 +62,8 @@ std::vector<int> Moead::Pool(int subproblem, bool neighbourhood) const {
 
 absl::StatusOr<DecisionMatrix> Moead::OffspringBatch() {
   const int count = PopulationSize();
-  DecisionMatrix children(count, decisions_.cols());
+  const DecisionMatrix& parents = PopulationDecisions();
+  DecisionMatrix children(count, parents.cols());
   pending_pool_is_neighbourhood_.assign(static_cast<size_t>(count), 0);
   for (int i = 0; i < count; ++i) {
     const bool neighbourhood = rng().Uniform01() < params_.neighbourhood_probability;
@@ -73,8 +74,8 @@ absl::StatusOr<DecisionMatrix> Moead::OffspringBatch() {
     int second = rng().UniformInt(size - 1);
     if (second >= first) ++second;
     absl::StatusOr<Eigen::VectorXd> child =
-        MutatedCrossoverChild(decisions_.row(pool[first]).transpose(), decisions_.row(pool[second]).transpose(), setup().bounds,
-                              params_.crossover, params_.mutation, rng());
+        MutatedCrossoverChild(parents.row(pool[first]).transpose(), parents.row(pool[second]).transpose(),
+                              setup().bounds, params_.crossover, params_.mutation, rng());
     if (!child.ok()) return child.status();
     children.row(i) = child->transpose();
   }
@@ -84,9 +85,7 @@ absl::StatusOr<DecisionMatrix> Moead::OffspringBatch() {
 absl::Status Moead::Incorporate(const DecisionMatrix& candidates, const ObjectiveMatrix& objectives,
                                 const Eigen::VectorXd& violations) {
   if (!initialized()) {
-    decisions_ = candidates;
-    objectives_ = objectives;
-    violations_ = violations;
+    AdoptBatch(candidates, objectives, violations);
     ideal_ = objectives.colwise().minCoeff().transpose();
     return absl::OkStatus();
   }
@@ -100,12 +99,11 @@ absl::Status Moead::Incorporate(const DecisionMatrix& candidates, const Objectiv
     int replaced = 0;
     for (int j : pool) {
       const bool better =
-          violations[i] < violations_[j] ||
-          (violations[i] == violations_[j] && Scalarize(child, j) <= Scalarize(objectives_.row(j).transpose(), j));
+          violations[i] < PopulationViolations()[j] ||
+          (violations[i] == PopulationViolations()[j] &&
+           Scalarize(child, j) <= Scalarize(PopulationObjectives().row(j).transpose(), j));
       if (!better) continue;
-      decisions_.row(j) = candidates.row(i);
-      objectives_.row(j) = objectives.row(i);
-      violations_[j] = violations[i];
+      ReplaceMember(j, candidates, objectives, violations, i);
       if (params_.max_replacements > 0 && ++replaced >= params_.max_replacements) break;
     }
   }
@@ -120,7 +118,7 @@ void Moead::SaveExtraState(neuroaction::proto::AlgorithmState& state) const {
 
 absl::Status Moead::RestoreExtraState(const neuroaction::proto::AlgorithmState& state) {
   absl::StatusOr<Eigen::VectorXd> ideal =
-      RestoreDecompositionState(state, "MOEA/D", weights_, decisions_.rows(), setup().num_objectives);
+      RestoreDecompositionState(state, "MOEA/D", weights_, PopulationDecisions().rows(), setup().num_objectives);
   if (!ideal.ok()) return ideal.status();
   absl::StatusOr<std::vector<int>> pools = GetIntegers(state, "pending_pool_is_neighbourhood");
   if (!pools.ok()) return pools.status();

@@ -192,7 +192,7 @@ absl::StatusOr<DecisionMatrix> Moeadd::OffspringBatch() {
     if (!members[j].empty()) occupied.push_back(j);
   }
   const int per_mating = params_.children_per_mating;
-  DecisionMatrix children(count * per_mating, decisions_.cols());
+  DecisionMatrix children(count * per_mating, PopulationDecisions().cols());
   for (int i = 0; i < count; ++i) {
     std::vector<int> candidates;
     if (rng().Uniform01() < params_.neighbourhood_probability) {
@@ -218,8 +218,8 @@ absl::StatusOr<DecisionMatrix> Moeadd::OffspringBatch() {
       second_parent = rng().UniformInt(count - 1);
       if (second_parent >= first_parent) ++second_parent;
     }
-    const Eigen::VectorXd first = decisions_.row(first_parent).transpose();
-    const Eigen::VectorXd second = decisions_.row(second_parent).transpose();
+    const Eigen::VectorXd first = PopulationDecisions().row(first_parent).transpose();
+    const Eigen::VectorXd second = PopulationDecisions().row(second_parent).transpose();
     if (per_mating == 2) {
       int next_row = 2 * i;
       if (absl::Status s = AddMutatedCrossoverChildren(first, second, setup().bounds, params_.crossover,
@@ -240,20 +240,18 @@ absl::StatusOr<DecisionMatrix> Moeadd::OffspringBatch() {
 absl::Status Moeadd::Incorporate(const DecisionMatrix& candidates, const ObjectiveMatrix& objectives,
                                  const Eigen::VectorXd& violations) {
   if (!initialized()) {
-    decisions_ = candidates;
-    objectives_ = objectives;
-    violations_ = violations;
+    AdoptBatch(candidates, objectives, violations);
     ideal_ = objectives.colwise().minCoeff().transpose();
     regions_.resize(static_cast<size_t>(objectives.rows()));
     for (int x = 0; x < static_cast<int>(objectives.rows()); ++x)
       regions_[x] = Associate(objectives.row(x).transpose());
     return absl::OkStatus();
   }
-  const int size = static_cast<int>(objectives_.rows());
-  Eigen::MatrixXd extended(size + 1, objectives_.cols());
-  extended.topRows(size) = objectives_;
+  const int size = static_cast<int>(PopulationObjectives().rows());
+  Eigen::MatrixXd extended(size + 1, PopulationObjectives().cols());
+  extended.topRows(size) = PopulationObjectives();
   Eigen::VectorXd extended_violations(size + 1);
-  extended_violations.head(size) = violations_;
+  extended_violations.head(size) = PopulationViolations();
   std::vector<int> extended_regions = regions_;
   extended_regions.push_back(0);
   const int per_mating = params_.children_per_mating;
@@ -274,9 +272,7 @@ absl::Status Moeadd::Incorporate(const DecisionMatrix& candidates, const Objecti
     if (!removed.ok()) return removed.status();
     if (*removed == size) continue;  // the child itself is the worst
     const int x = *removed;
-    decisions_.row(x) = candidates.row(c);
-    objectives_.row(x) = objectives.row(c);
-    violations_[x] = violations[c];
+    ReplaceMember(x, candidates, objectives, violations, c);
     regions_[x] = region;
     extended.row(x) = objectives.row(c);
     extended_violations[x] = violations[c];
@@ -292,13 +288,14 @@ void Moeadd::SaveExtraState(neuroaction::proto::AlgorithmState& state) const {
 
 absl::Status Moeadd::RestoreExtraState(const neuroaction::proto::AlgorithmState& state) {
   absl::StatusOr<Eigen::VectorXd> ideal =
-      RestoreDecompositionState(state, "MOEA/DD", weights_, decisions_.rows(), setup().num_objectives);
+      RestoreDecompositionState(state, "MOEA/DD", weights_, PopulationDecisions().rows(), setup().num_objectives);
   if (!ideal.ok()) return ideal.status();
   absl::StatusOr<std::vector<int>> regions = GetIntegers(state, "subregions");
   if (!regions.ok()) return regions.status();
-  if (static_cast<Eigen::Index>(regions->size()) != decisions_.rows()) {
+  if (static_cast<Eigen::Index>(regions->size()) != PopulationDecisions().rows()) {
     return absl::InvalidArgumentError(absl::StrCat("MOEA/DD: saved state has ", regions->size(),
-                                                   " subregion entries for ", decisions_.rows(), " members"));
+                                                   " subregion entries for ", PopulationDecisions().rows(),
+                                                   " members"));
   }
   for (int region : *regions) {
     if (region < 0 || region >= weights_.rows()) {

@@ -32,6 +32,7 @@ int Nsga2::Tournament(int a, int b) {
 absl::StatusOr<DecisionMatrix> Nsga2::OffspringBatch() {
   const int n = PopulationSize();
   const Bounds& bounds = setup().bounds;
+  const DecisionMatrix& parents = PopulationDecisions();
   const int matings = (n + 1) / 2;
   const std::vector<std::pair<int, int>> entrants = TournamentPairs(n, 2 * matings, rng());
   DecisionMatrix children(n, bounds.lower.size());
@@ -39,7 +40,7 @@ absl::StatusOr<DecisionMatrix> Nsga2::OffspringBatch() {
   for (int m = 0; m < matings; ++m) {
     const int first = Tournament(entrants[2 * m].first, entrants[2 * m].second);
     const int second = Tournament(entrants[2 * m + 1].first, entrants[2 * m + 1].second);
-    if (absl::Status s = AddMutatedCrossoverChildren(decisions_.row(first).transpose(), decisions_.row(second).transpose(),
+    if (absl::Status s = AddMutatedCrossoverChildren(parents.row(first).transpose(), parents.row(second).transpose(),
                                                      bounds, params_.crossover, params_.mutation, rng(), children, &made);
         !s.ok()) {
       return s;
@@ -92,13 +93,14 @@ absl::Status Nsga2::RestoreExtraState(const neuroaction::proto::AlgorithmState& 
   if (!ranks.ok()) return ranks.status();
   absl::StatusOr<Eigen::VectorXd> crowding = GetVector(state, "crowding");
   if (!crowding.ok()) return crowding.status();
-  if (static_cast<Eigen::Index>(ranks->size()) != decisions_.rows() || crowding->size() != decisions_.rows()) {
+  const Eigen::Index members = PopulationDecisions().rows();
+  if (static_cast<Eigen::Index>(ranks->size()) != members || crowding->size() != members) {
     return absl::InvalidArgumentError(absl::StrCat("nsga2 state holds ", ranks->size(), " ranks and ",
                                                    crowding->size(), " crowding distances for a population of ",
-                                                   decisions_.rows()));
+                                                   members));
   }
-  if (decisions_.rows() != 0 && decisions_.rows() != PopulationSize()) {
-    return absl::InvalidArgumentError(absl::StrCat("nsga2 state holds a population of ", decisions_.rows(),
+  if (members != 0 && members != PopulationSize()) {
+    return absl::InvalidArgumentError(absl::StrCat("nsga2 state holds a population of ", members,
                                                    ", this instance has population size ", PopulationSize()));
   }
   ranks_ = *std::move(ranks);

@@ -57,13 +57,14 @@ Nsga3::Nsga3(const Nsga3Params& params, Eigen::MatrixXd directions)
 absl::StatusOr<DecisionMatrix> Nsga3::OffspringBatch() {
   const int n = PopulationSize();
   const Bounds& bounds = setup().bounds;
+  const DecisionMatrix& parents = PopulationDecisions();
   const int matings = (n + 1) / 2;
   const std::vector<std::pair<int, int>> entrants = TournamentPairs(n, 2 * matings, rng());
   // Smaller violation wins; between two feasible members (or equal
   // violations) the winner is random, i.e. plain random mating.
   auto winner = [&](std::pair<int, int> pair) {
-    const double va = violations_[pair.first];
-    const double vb = violations_[pair.second];
+    const double va = PopulationViolations()[pair.first];
+    const double vb = PopulationViolations()[pair.second];
     if ((va > 0.0 || vb > 0.0) && va != vb) return va < vb ? pair.first : pair.second;
     return rng().Uniform01() < 0.5 ? pair.first : pair.second;
   };
@@ -72,7 +73,7 @@ absl::StatusOr<DecisionMatrix> Nsga3::OffspringBatch() {
   for (int m = 0; m < matings; ++m) {
     const int first = winner(entrants[2 * m]);
     const int second = winner(entrants[2 * m + 1]);
-    if (absl::Status s = AddMutatedCrossoverChildren(decisions_.row(first).transpose(), decisions_.row(second).transpose(),
+    if (absl::Status s = AddMutatedCrossoverChildren(parents.row(first).transpose(), parents.row(second).transpose(),
                                                      bounds, params_.crossover, params_.mutation, rng(), children, &made);
         !s.ok()) {
       return s;
@@ -202,8 +203,9 @@ absl::Status Nsga3::RestoreExtraState(const neuroaction::proto::AlgorithmState& 
                                                    " different reference directions than this instance's ",
                                                    directions_.rows()));
   }
-  if (decisions_.rows() != 0 && decisions_.rows() != PopulationSize()) {
-    return absl::InvalidArgumentError(absl::StrCat("nsga3 state holds a population of ", decisions_.rows(),
+  const Eigen::Index members = PopulationDecisions().rows();
+  if (members != 0 && members != PopulationSize()) {
+    return absl::InvalidArgumentError(absl::StrCat("nsga3 state holds a population of ", members,
                                                    ", this instance has population size ", PopulationSize()));
   }
   return normalization_.Restore(*ideal, *worst, *extremes, *nadir);

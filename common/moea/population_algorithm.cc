@@ -15,7 +15,17 @@ PopulationAlgorithm::PopulationAlgorithm(const AlgorithmSetup& setup)
       rng_(setup.seed) {}
 
 absl::StatusOr<DecisionMatrix> PopulationAlgorithm::InitialBatch() {
-  return UniformRandomPopulation(PopulationSize(), setup_.bounds, rng_);
+  const DecisionMatrix& given = setup_.initial_population;
+  if (given.size() == 0) return UniformRandomPopulation(PopulationSize(), setup_.bounds, rng_);
+  if (given.rows() != PopulationSize()) {
+    return absl::InvalidArgumentError(absl::StrCat(Name(), ": initial population has ", given.rows(),
+                                                   " candidates, expected the population size ", PopulationSize()));
+  }
+  // Skip the uniform draws the given population replaces (one Uniform01
+  // each, see UniformRandomPopulation): the offspring stream then does not
+  // depend on where the initial population came from.
+  rng_.Discard(static_cast<unsigned long long>(given.size()));
+  return given;
 }
 
 absl::StatusOr<DecisionMatrix> PopulationAlgorithm::Ask() {
@@ -159,6 +169,21 @@ PopulationAlgorithm::SelectionPool PopulationAlgorithm::PoolWithPopulation(const
   pool.objectives << objectives_, objectives;
   pool.violations << violations_, violations;
   return pool;
+}
+
+void PopulationAlgorithm::AdoptBatch(const DecisionMatrix& candidates, const ObjectiveMatrix& objectives,
+                                     const Eigen::VectorXd& violations) {
+  decisions_ = candidates;
+  objectives_ = objectives;
+  violations_ = violations;
+}
+
+void PopulationAlgorithm::ReplaceMember(Eigen::Index member, const DecisionMatrix& candidates,
+                                        const ObjectiveMatrix& objectives, const Eigen::VectorXd& violations,
+                                        Eigen::Index row) {
+  decisions_.row(member) = candidates.row(row);
+  objectives_.row(member) = objectives.row(row);
+  violations_[member] = violations[row];
 }
 
 void PopulationAlgorithm::KeepSurvivors(const SelectionPool& pool, const std::vector<int>& survivors) {

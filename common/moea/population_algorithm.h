@@ -29,9 +29,8 @@ class PopulationAlgorithm : public Algorithm {
   // Zeros when no constraint violations were ever given.
   const Eigen::VectorXd& PopulationViolations() const { return violations_; }
 
-  // Completed Tell calls; the initial population is generation 1.
-  int64_t Generation() const { return generation_; }
-  int64_t EvaluationCount() const { return evaluations_; }
+  int64_t Generation() const final { return generation_; }
+  int64_t EvaluationCount() const final { return evaluations_; }
 
   absl::Status SaveState(neuroaction::proto::AlgorithmState* state) const final;
   absl::Status RestoreState(const neuroaction::proto::AlgorithmState& state) final;
@@ -40,12 +39,11 @@ class PopulationAlgorithm : public Algorithm {
   // `setup` must have passed ValidateSetup.
   explicit PopulationAlgorithm(const AlgorithmSetup& setup);
 
-  // The first batch; default: PopulationSize() uniform random points.
-  virtual absl::StatusOr<DecisionMatrix> InitialBatch();
   // Offspring of the current population.
   virtual absl::StatusOr<DecisionMatrix> OffspringBatch() = 0;
   // Merges an evaluated, validated batch (violations are zeros when none
-  // were given). For the first batch the population is still empty.
+  // were given) through the population writers below. For the first batch
+  // the population is still empty.
   virtual absl::Status Incorporate(const DecisionMatrix& candidates, const ObjectiveMatrix& objectives,
                                    const Eigen::VectorXd& violations) = 0;
   // Algorithm-specific state beyond the population, rng and counters.
@@ -63,19 +61,27 @@ class PopulationAlgorithm : public Algorithm {
   };
   SelectionPool PoolWithPopulation(const DecisionMatrix& candidates, const ObjectiveMatrix& objectives,
                                    const Eigen::VectorXd& violations) const;
-  // Replaces the population with the pool's rows `survivors`, in that order.
+  // The population writers. KeepSurvivors replaces the population with the
+  // pool's rows `survivors`, in that order; AdoptBatch makes a batch the
+  // population as it is; ReplaceMember overwrites member `member` with row
+  // `row` of a batch.
   void KeepSurvivors(const SelectionPool& pool, const std::vector<int>& survivors);
+  void AdoptBatch(const DecisionMatrix& candidates, const ObjectiveMatrix& objectives,
+                  const Eigen::VectorXd& violations);
+  void ReplaceMember(Eigen::Index member, const DecisionMatrix& candidates, const ObjectiveMatrix& objectives,
+                     const Eigen::VectorXd& violations, Eigen::Index row);
 
   const AlgorithmSetup& setup() const { return setup_; }
   Rng& rng() { return rng_; }
   bool initialized() const { return generation_ > 0; }
 
-  // The population, set by Incorporate.
+ private:
+  // setup().initial_population, or uniform random points.
+  absl::StatusOr<DecisionMatrix> InitialBatch();
+
   DecisionMatrix decisions_;
   ObjectiveMatrix objectives_;
   Eigen::VectorXd violations_;
-
- private:
   AlgorithmSetup setup_;
   Rng rng_;
   int64_t generation_ = 0;

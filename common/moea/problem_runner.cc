@@ -17,7 +17,12 @@ absl::Status RunGenerations(Algorithm& algorithm, const TestProblem& problem, in
 }
 
 AlgorithmSetup SetupFor(const TestProblem& problem, int population_size, uint64_t seed) {
-  return AlgorithmSetup{problem.VariableBounds(), problem.NumObjectives(), population_size, seed};
+  AlgorithmSetup setup;
+  setup.bounds = problem.VariableBounds();
+  setup.num_objectives = problem.NumObjectives();
+  setup.population_size = population_size;
+  setup.seed = seed;
+  return setup;
 }
 
 }  // namespace neuroaction::moea

@@ -27,6 +27,9 @@ class Rng {
   // Uniform in [lower, upper).
   double Uniform(double lower, double upper) { return lower + (upper - lower) * Uniform01(); }
 
+  // Advances the state as `count` Uniform01 calls would.
+  void Discard(unsigned long long count) { engine_.discard(count); }
+
   // Uniform integer in [0, n); n must be positive. Rejection sampling keeps it unbiased.
   int UniformInt(int n);
 

@@ -4,6 +4,7 @@ set(NEUROACTION_MOEA_TESTS
   cli_test
   front_quality_test
   hype_test
+  initial_population_test
   moead_test
   moeadd_test
   nsga2_test

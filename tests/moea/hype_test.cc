@@ -319,7 +319,8 @@ TEST(Hype, SaveRestoreContinuesBitIdentically) {
 
 TEST(Hype, FeasibleSolutionsSurviveBeforeInfeasibleOnes) {
   HypeParams params;
-  params.setup = AlgorithmSetup{Bounds{Eigen::VectorXd::Zero(1), Eigen::VectorXd::Ones(1)}, 2, 3, 1};
+  params.setup = AlgorithmSetup{Bounds{Eigen::VectorXd::Zero(1), Eigen::VectorXd::Ones(1)}, 2, 3, 1,
+                                /*initial_population=*/{}};
   std::unique_ptr<Hype> hype = MakeHype(params);
   const DecisionMatrix initial = *hype->Ask();
   ObjectiveMatrix f(3, 2);

@@ -67,7 +67,8 @@ TEST(Nsga2, OffspringStayWithinBounds) {
 // feasible candidate outranks every infeasible one (constrained domination).
 TEST(Nsga2, ConstrainedDominationPrefersFeasibleThenSmallerViolation) {
   Nsga2Params params;
-  params.setup = AlgorithmSetup{Bounds{Eigen::VectorXd::Zero(1), Eigen::VectorXd::Ones(1)}, 2, 4, 1};
+  params.setup = AlgorithmSetup{Bounds{Eigen::VectorXd::Zero(1), Eigen::VectorXd::Ones(1)}, 2, 4, 1,
+                                /*initial_population=*/{}};
   std::unique_ptr<Nsga2> nsga2 = *Nsga2::Create(params);
   DecisionMatrix initial = *nsga2->Ask();
   ObjectiveMatrix f(4, 2);
@@ -98,7 +99,8 @@ TEST(Nsga2, ConstrainedDominationPrefersFeasibleThenSmallerViolation) {
 
 TEST(Nsga2, RejectsBadInput) {
   Nsga2Params params;
-  params.setup = AlgorithmSetup{Bounds{Eigen::VectorXd::Zero(2), Eigen::VectorXd::Ones(2)}, 2, 10, 1};
+  params.setup = AlgorithmSetup{Bounds{Eigen::VectorXd::Zero(2), Eigen::VectorXd::Ones(2)}, 2, 10, 1,
+                                /*initial_population=*/{}};
   params.setup.population_size = 0;
   EXPECT_EQ(Nsga2::Create(params).status().code(), absl::StatusCode::kInvalidArgument);
   params.setup.population_size = 10;

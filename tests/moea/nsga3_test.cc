@@ -23,7 +23,8 @@ metrics::PointSet NonDominated(const ObjectiveMatrix& f) {
 
 TEST(Nsga3, DefaultReferenceDirectionsFollowPopulation) {
   Nsga3Params params;
-  params.setup = AlgorithmSetup{Bounds{Eigen::VectorXd::Zero(12), Eigen::VectorXd::Ones(12)}, 3, 92, 1};
+  params.setup = AlgorithmSetup{Bounds{Eigen::VectorXd::Zero(12), Eigen::VectorXd::Ones(12)}, 3, 92, 1,
+                                /*initial_population=*/{}};
   std::unique_ptr<Nsga3> nsga3 = *Nsga3::Create(params);
   EXPECT_EQ(nsga3->ReferenceDirections().rows(), 91);
   EXPECT_EQ(nsga3->PopulationSize(), 92);
@@ -124,7 +125,8 @@ TEST(ReferenceLineAssociation, PicksNearestLine) {
 
 TEST(Nsga3, RejectsBadInput) {
   Nsga3Params params;
-  params.setup = AlgorithmSetup{Bounds{Eigen::VectorXd::Zero(4), Eigen::VectorXd::Ones(4)}, 3, 20, 1};
+  params.setup = AlgorithmSetup{Bounds{Eigen::VectorXd::Zero(4), Eigen::VectorXd::Ones(4)}, 3, 20, 1,
+                                /*initial_population=*/{}};
   params.reference_directions = Eigen::MatrixXd::Ones(5, 2);
   EXPECT_EQ(Nsga3::Create(params).status().code(), absl::StatusCode::kInvalidArgument);
   params.reference_directions = -Eigen::MatrixXd::Ones(5, 3);

@@ -35,7 +35,6 @@
 #include "common/io/file.h"
 #include "common/moea/algorithm_registry.h"
 #include "common/moea/front_quality.h"
-#include "common/moea/population_algorithm.h"
 #include "common/moea/problem_runner.h"
 #include "common/moea/problems.h"
 #include "nlohmann/json.hpp"
@@ -127,9 +126,7 @@ absl::Status Solve() {
   line["variables"] = (*problem)->NumVariables();
   line["population"] = (*algorithm)->PopulationSize();
   line["generations"] = generations;
-  if (const auto* counted = dynamic_cast<const moea::PopulationAlgorithm*>(algorithm->get())) {
-    line["evaluations"] = counted->EvaluationCount();
-  }
+  line["evaluations"] = (*algorithm)->EvaluationCount();
   line["seed"] = seed;
   line["non_dominated"] = quality->non_dominated;
   line["igd"] = quality->igd;
