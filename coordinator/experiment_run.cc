@@ -35,30 +35,60 @@ absl::Status ScoreFront(const ExperimentSettings& settings, const Front& front, 
   return absl::OkStatus();
 }
 
-absl::StatusOr<ExperimentResult> RunExperiment(const ExperimentSettings& settings, problem::Evaluator& evaluator) {
-  const auto start = std::chrono::steady_clock::now();
-  absl::StatusOr<std::unique_ptr<GenerationLoop>> loop = GenerationLoop::Create(settings, evaluator);
+namespace {
+
+// RunExperiment up to the end of the run, the observers' start and
+// generation calls included.
+absl::Status RunToEnd(const ExperimentSettings& settings, problem::Evaluator& evaluator, const RunOptions& options,
+                      ExperimentResult& result) {
+  auto start = std::chrono::steady_clock::now();
+  absl::StatusOr<std::unique_ptr<GenerationLoop>> loop =
+      options.resume_from == nullptr ? GenerationLoop::Create(settings, evaluator)
+                                     : GenerationLoop::Resume(settings, evaluator, *options.resume_from);
   if (!loop.ok()) return loop.status();
+  if (!(*loop)->history().empty()) {
+    start -= std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+        std::chrono::duration<double>((*loop)->history().back().seconds));
+  }
   spdlog::info("{}: population {} (requested {}), {} generations = {} of {} evaluations, {} episodes each",
                settings.algorithm, (*loop)->population(), settings.population, (*loop)->planned_generations(),
                (*loop)->planned_generations() * (*loop)->population(), settings.evaluations,
                settings.episodes_per_evaluation);
+  if (options.resume_from != nullptr) {
+    spdlog::info("resuming after generation {} of {}", (*loop)->completed_generations(),
+                 (*loop)->planned_generations());
+  }
+  const RunStart run_start{.algorithm = settings.algorithm,
+                           .population = (*loop)->population(),
+                           .planned_generations = (*loop)->planned_generations(),
+                           .completed_generations = (*loop)->completed_generations()};
+  for (RunObserver* observer : options.observers) {
+    if (absl::Status s = observer->OnRunStarted(run_start); !s.ok()) return s;
+    (*loop)->AddObserver(*observer);
+  }
 
+  const int64_t resumed_evaluations = (*loop)->completed_generations() * (*loop)->population();
+  result.generations = (*loop)->completed_generations();
+  result.evaluations = resumed_evaluations;
+  const double resumed_seconds = (*loop)->history().empty() ? 0.0 : (*loop)->history().back().seconds;
   while (!(*loop)->done()) {
     absl::StatusOr<GenerationRecord> record = (*loop)->RunGeneration();
     if (!record.ok()) return record.status();
-    const double rate = record->seconds > 0 ? static_cast<double>(record->evaluations) / record->seconds : 0.0;
+    result.generations = record->generation;
+    result.evaluations = record->evaluations;
+    // The rate of this process, so that a resumed run's ETA is not skewed by
+    // the time it was down.
+    const double seconds = record->seconds - resumed_seconds;
+    const double rate =
+        seconds > 0 ? static_cast<double>(record->evaluations - resumed_evaluations) / seconds : 0.0;
     const int64_t remaining = ((*loop)->planned_generations() - record->generation) * (*loop)->population();
     spdlog::info("generation {}/{}  evaluations {}  hv {:.6g}  front {}  {:.1f} evaluations/s  eta {:.1f} s",
                  record->generation, (*loop)->planned_generations(), record->evaluations, record->hypervolume,
                  record->front_size, rate, rate > 0 ? static_cast<double>(remaining) / rate : 0.0);
   }
 
-  ExperimentResult result;
   result.population = (*loop)->population();
   result.history = (*loop)->history();
-  result.generations = (*loop)->completed_generations();
-  result.evaluations = result.history.empty() ? 0 : result.history.back().evaluations;
   result.training_episodes = result.evaluations * settings.episodes_per_evaluation;
   absl::StatusOr<Front> front = (*loop)->CurrentFront();
   if (!front.ok()) return front.status();
@@ -67,6 +97,30 @@ absl::StatusOr<ExperimentResult> RunExperiment(const ExperimentSettings& setting
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   spdlog::info("done in {:.2f} s: front {} policies, hv_train {:.6g}, hv_test {:.6g}", result.wall_seconds,
                result.front.size(), result.hv_train, result.hv_test);
+  return absl::OkStatus();
+}
+
+}  // namespace
+
+absl::StatusOr<ExperimentResult> RunExperiment(const ExperimentSettings& settings, problem::Evaluator& evaluator,
+                                               const RunOptions& options) {
+  ExperimentResult result;
+  absl::Status status = RunToEnd(settings, evaluator, options, result);
+  RunEnd outcome;
+  outcome.status = status;
+  outcome.generations = result.generations;
+  outcome.evaluations = result.evaluations;
+  if (status.ok()) {
+    outcome.front_size = static_cast<int>(result.front.size());
+    outcome.hv_train = result.hv_train;
+    outcome.hv_test = result.hv_test;
+    outcome.wall_seconds = result.wall_seconds;
+  }
+  for (RunObserver* observer : options.observers) {
+    absl::Status s = observer->OnRunFinished(outcome);
+    if (status.ok() && !s.ok()) status = s;
+  }
+  if (!status.ok()) return status;
   return result;
 }
 

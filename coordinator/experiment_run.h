@@ -11,7 +11,9 @@
 #include "common/problem/evaluator.h"
 #include "coordinator/experiment_config.h"
 #include "coordinator/front.h"
+#include "coordinator/checkpoint.h"
 #include "coordinator/generation_loop.h"
+#include "coordinator/run_observer.h"
 
 namespace neuroaction::coordinator {
 
@@ -45,6 +47,15 @@ struct ExperimentResult {
 absl::Status ScoreFront(const ExperimentSettings& settings, const Front& front, problem::Evaluator& evaluator,
                         ExperimentResult& result);
 
-absl::StatusOr<ExperimentResult> RunExperiment(const ExperimentSettings& settings, problem::Evaluator& evaluator);
+struct RunOptions {
+  // Attached to the generation loop in this order (not owned); they also
+  // hear when the run starts and when it ends, failed runs included.
+  std::vector<RunObserver*> observers;
+  // Continue from this checkpoint instead of starting afresh (not owned).
+  const Checkpoint* resume_from = nullptr;
+};
+
+absl::StatusOr<ExperimentResult> RunExperiment(const ExperimentSettings& settings, problem::Evaluator& evaluator,
+                                               const RunOptions& options = {});
 
 }  // namespace neuroaction::coordinator

@@ -1,5 +1,6 @@
 #include "coordinator/generation_loop.h"
 
+#include <algorithm>
 #include <random>
 #include <utility>
 
@@ -51,6 +52,17 @@ absl::StatusOr<std::unique_ptr<GenerationLoop>> GenerationLoop::Create(const Exp
   return std::unique_ptr<GenerationLoop>(new GenerationLoop(settings, evaluator, *std::move(algorithm)));
 }
 
+absl::StatusOr<std::unique_ptr<GenerationLoop>> GenerationLoop::Resume(const ExperimentSettings& settings,
+                                                                       problem::Evaluator& evaluator,
+                                                                       const Checkpoint& checkpoint) {
+  absl::StatusOr<std::unique_ptr<GenerationLoop>> loop = Create(settings, evaluator);
+  if (!loop.ok()) return loop.status();
+  if (absl::Status s = (*loop)->Restore(checkpoint); !s.ok()) {
+    return absl::Status(s.code(), absl::StrCat("resume: ", s.message()));
+  }
+  return loop;
+}
+
 GenerationLoop::GenerationLoop(const ExperimentSettings& settings, problem::Evaluator& evaluator,
                                std::unique_ptr<moea::Algorithm> algorithm)
     : settings_(settings),
@@ -59,6 +71,43 @@ GenerationLoop::GenerationLoop(const ExperimentSettings& settings, problem::Eval
       population_(algorithm_->PopulationSize()),
       planned_generations_(settings.evaluations / algorithm_->PopulationSize()),
       start_(std::chrono::steady_clock::now()) {}
+
+absl::Status GenerationLoop::Restore(const Checkpoint& checkpoint) {
+  const neuroaction::proto::AlgorithmState& state = checkpoint.algorithm_state;
+  const std::vector<GenerationRecord>& history = checkpoint.history;
+  const int64_t generations = static_cast<int64_t>(history.size());
+  if (state.generation() != generations) {
+    return absl::InvalidArgumentError(absl::StrCat("the algorithm state is after generation ", state.generation(),
+                                                   ", the history has ", generations, " generations"));
+  }
+  if (generations > planned_generations_) {
+    return absl::InvalidArgumentError(absl::StrCat("the history has ", generations, " generations, the budget ",
+                                                   planned_generations_));
+  }
+  for (int64_t g = 1; g <= generations; ++g) {
+    const GenerationRecord& record = history[static_cast<size_t>(g - 1)];
+    if (record.generation != g || record.evaluations != g * population_ ||
+        record.episode_seeds != problem::TrainingSeeds(settings_.seed, g, settings_.episodes_per_evaluation)) {
+      return absl::InvalidArgumentError(
+          absl::StrCat("history entry ", g - 1, " (generation ", record.generation, ", ", record.evaluations,
+                       " evaluations) is not generation ", g, " of this run (", g * population_,
+                       " evaluations, episode seeds of run seed ", settings_.seed, ")"));
+    }
+  }
+  if (state.evaluations() != generations * population_) {
+    return absl::InvalidArgumentError(absl::StrCat("the algorithm state counts ", state.evaluations(),
+                                                   " evaluations, the history ", generations * population_));
+  }
+  if (absl::Status s = algorithm_->RestoreState(state); !s.ok()) return s;
+  history_ = history;
+  if (!history_.empty()) {
+    start_ -= std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+        std::chrono::duration<double>(history_.back().seconds));
+  }
+  return absl::OkStatus();
+}
+
+void GenerationLoop::AddObserver(RunObserver& observer) { observers_.push_back(&observer); }
 
 absl::StatusOr<GenerationRecord> GenerationLoop::RunGeneration() {
   if (done()) {
@@ -72,13 +121,17 @@ absl::StatusOr<GenerationRecord> GenerationLoop::RunGeneration() {
 
   absl::StatusOr<moea::DecisionMatrix> batch = algorithm_->Ask();
   if (!batch.ok()) return batch.status();
-  absl::StatusOr<problem::BatchEvaluation> evaluated = evaluator_.Evaluate(*batch, record.episode_seeds, {});
+  problem::BatchOptions options;
+  options.include_episodes = std::any_of(observers_.begin(), observers_.end(),
+                                         [](const RunObserver* observer) { return observer->wants_episodes(); });
+  absl::StatusOr<problem::BatchEvaluation> evaluated = evaluator_.Evaluate(*batch, record.episode_seeds, options);
   if (!evaluated.ok()) {
     return absl::Status(evaluated.status().code(), absl::StrCat("generation ", record.generation, ": ",
                                                                 evaluated.status().message()));
   }
+  const int64_t first_candidate = algorithm_->EvaluationCount();
   moea::Evaluations told;
-  told.objectives = std::move(evaluated->objectives);
+  told.objectives = evaluated->objectives;
   if (absl::Status s = algorithm_->Tell(*batch, told); !s.ok()) return s;
 
   absl::StatusOr<Front> front = CurrentFront();
@@ -90,7 +143,28 @@ absl::StatusOr<GenerationRecord> GenerationLoop::RunGeneration() {
   record.front_size = static_cast<int>(front->rows.size());
   record.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   history_.push_back(record);
+  if (absl::Status s = Report(record, *batch, first_candidate, *evaluated); !s.ok()) return s;
   return record;
+}
+
+absl::Status GenerationLoop::Report(const GenerationRecord& record, const moea::DecisionMatrix& candidates,
+                                    int64_t first_candidate, const problem::BatchEvaluation& evaluation) const {
+  if (observers_.empty()) return absl::OkStatus();
+  neuroaction::proto::AlgorithmState state;
+  if (absl::Status s = algorithm_->SaveState(&state); !s.ok()) return s;
+  const GenerationReport report{.record = record,
+                                .population_decisions = algorithm_->PopulationDecisions(),
+                                .population_objectives = algorithm_->PopulationObjectives(),
+                                .algorithm_state = state,
+                                .first_candidate = first_candidate,
+                                .candidates = candidates,
+                                .evaluation = evaluation};
+  for (RunObserver* observer : observers_) {
+    if (absl::Status s = observer->OnGeneration(report); !s.ok()) {
+      return absl::Status(s.code(), absl::StrCat("generation ", record.generation, ": ", s.message()));
+    }
+  }
+  return absl::OkStatus();
 }
 
 absl::StatusOr<Front> GenerationLoop::CurrentFront() const {

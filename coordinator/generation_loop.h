@@ -18,7 +18,9 @@
 // kAlgorithm, 0, 0).
 //
 // Between two RunGeneration calls nothing is pending, so a checkpoint is the
-// algorithm's SaveState plus history().
+// algorithm's SaveState plus history() (checkpoint.h), and Resume from it
+// continues the run bit for bit. Observers (run_observer.h) see every
+// generation as it completes.
 #pragma once
 
 #include <chrono>
@@ -30,19 +32,13 @@
 #include "absl/status/statusor.h"
 #include "common/moea/algorithm.h"
 #include "common/problem/evaluator.h"
+#include "coordinator/checkpoint.h"
 #include "coordinator/experiment_config.h"
 #include "coordinator/front.h"
+#include "coordinator/generation_record.h"
+#include "coordinator/run_observer.h"
 
 namespace neuroaction::coordinator {
-
-struct GenerationRecord {
-  int64_t generation = 0;   // 1 = the initial population
-  int64_t evaluations = 0;  // cumulative, after this generation
-  double hypervolume = 0;   // of the population's front (training objectives)
-  int front_size = 0;       // distinct non-dominated policies
-  double seconds = 0;       // wall-clock seconds since the loop was created
-  std::vector<uint64_t> episode_seeds;  // this generation's training seeds
-};
 
 class GenerationLoop {
  public:
@@ -50,13 +46,27 @@ class GenerationLoop {
   static absl::StatusOr<std::unique_ptr<GenerationLoop>> Create(const ExperimentSettings& settings,
                                                                 problem::Evaluator& evaluator);
 
+  // The loop of the same settings after checkpoint.history.size()
+  // generations: its next RunGeneration gives what that generation of an
+  // uninterrupted run gives. InvalidArgument when the checkpoint is not one
+  // of this experiment (another algorithm, a history that does not match
+  // the algorithm state, the run seed or the budget).
+  static absl::StatusOr<std::unique_ptr<GenerationLoop>> Resume(const ExperimentSettings& settings,
+                                                                problem::Evaluator& evaluator,
+                                                                const Checkpoint& checkpoint);
+
+  // `observer` (not owned) must outlive the loop; called after every later
+  // generation.
+  void AddObserver(RunObserver& observer);
+
   // Candidates per generation actually used (see experiment_algorithm.h).
   int population() const { return population_; }
   int64_t planned_generations() const { return planned_generations_; }
   int64_t completed_generations() const { return static_cast<int64_t>(history_.size()); }
   bool done() const { return completed_generations() >= planned_generations_; }
 
-  // Runs the next generation; FailedPrecondition when done().
+  // Runs the next generation and reports it to every observer;
+  // FailedPrecondition when done().
   absl::StatusOr<GenerationRecord> RunGeneration();
 
   // The current population's front (empty before the first generation).
@@ -70,12 +80,19 @@ class GenerationLoop {
   GenerationLoop(const ExperimentSettings& settings, problem::Evaluator& evaluator,
                  std::unique_ptr<moea::Algorithm> algorithm);
 
+  absl::Status Restore(const Checkpoint& checkpoint);
+  absl::Status Report(const GenerationRecord& record, const moea::DecisionMatrix& candidates,
+                      int64_t first_candidate, const problem::BatchEvaluation& evaluation) const;
+
   ExperimentSettings settings_;
   problem::Evaluator& evaluator_;
   std::unique_ptr<moea::Algorithm> algorithm_;
   int population_ = 0;
   int64_t planned_generations_ = 0;
   std::vector<GenerationRecord> history_;
+  std::vector<RunObserver*> observers_;
+  // Timings count from here; a resumed loop starts it earlier by the
+  // checkpoint's seconds, so they continue where the run stopped.
   std::chrono::steady_clock::time_point start_;
 };
 

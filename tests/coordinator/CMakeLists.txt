@@ -1,5 +1,7 @@
 neuroaction_test(coordinator_config_test SOURCES experiment_config_test.cc LIBS neuroaction_coordinator)
 neuroaction_test(coordinator_loop_test SOURCES generation_loop_test.cc LIBS neuroaction_coordinator neuroaction_problem_local)
+neuroaction_test(coordinator_run_observer_test SOURCES run_observer_test.cc
+  LIBS neuroaction_coordinator neuroaction_problem_local)
 # Runs the real binary as a subprocess (NEUROACTION_BIN_DIR).
 neuroaction_test(coordinator_binary_test SOURCES coordinator_binary_test.cc LIBS nlohmann_json::nlohmann_json)
 if(TARGET neuroaction-coordinator)
