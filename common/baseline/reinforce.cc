@@ -17,37 +17,24 @@ Eigen::Vector3d ScalarisedRewardCoefficients(const problem::ProblemSpec& spec, c
 
 absl::StatusOr<SampledEpisode> SampleEpisode(const policy::MlpPolicy& policy, highway::Env& env, uint64_t seed,
                                              const Eigen::Vector3d& reward_coefficients, std::mt19937_64& rng) {
-  if (!env.error().empty()) return absl::FailedPreconditionError(absl::StrCat("highway env: ", env.error()));
   SampledEpisode episode;
-  episode.outcome.seed = seed;
-  std::span<const float> observation = env.Reset(seed);
-  while (true) {
-    absl::StatusOr<int> action = policy.SampleAction(observation, rng);
-    if (!action.ok()) return action.status();
-    episode.observations.insert(episode.observations.end(), observation.begin(), observation.end());
-    episode.actions.push_back(*action);
-    const highway::StepResult& step = env.Step(*action);
-    if (!env.error().empty()) {
-      return absl::InternalError(
-          absl::StrCat("highway env at step ", episode.outcome.steps, " of seed ", seed, ": ", env.error()));
-    }
-    problem::EpisodeOutcome& outcome = episode.outcome;
-    ++outcome.steps;
-    outcome.high_speed += step.rewards.high_speed;
-    outcome.right_lane += step.rewards.right_lane;
-    outcome.collision += step.rewards.collision;
-    outcome.on_road += step.rewards.on_road;
-    outcome.reward += step.reward;
-    episode.rewards.push_back(reward_coefficients[0] * step.rewards.high_speed +
-                              reward_coefficients[1] * step.rewards.right_lane +
-                              reward_coefficients[2] * step.rewards.collision);
-    if (step.terminated || step.truncated) {
-      outcome.crashed = step.crashed;
-      outcome.truncated = step.truncated && !step.terminated;
-      return episode;
-    }
-    observation = step.observation;
-  }
+  absl::StatusOr<problem::EpisodeOutcome> outcome = problem::DriveEpisode(
+      env, seed,
+      [&](std::span<const float> observation) -> absl::StatusOr<int> {
+        absl::StatusOr<int> action = policy.SampleAction(observation, rng);
+        if (!action.ok()) return action.status();
+        episode.observations.insert(episode.observations.end(), observation.begin(), observation.end());
+        episode.actions.push_back(*action);
+        return action;
+      },
+      [&](const highway::StepResult& step) {
+        episode.rewards.push_back(reward_coefficients[0] * step.rewards.high_speed +
+                                  reward_coefficients[1] * step.rewards.right_lane +
+                                  reward_coefficients[2] * step.rewards.collision);
+      });
+  if (!outcome.ok()) return outcome.status();
+  episode.outcome = *outcome;
+  return episode;
 }
 
 std::vector<std::vector<double>> BaselineSubtractedReturns(std::span<const SampledEpisode> batch, double discount) {

@@ -9,16 +9,14 @@
 
 namespace neuroaction::problem {
 
-absl::StatusOr<EpisodeOutcome> RunEpisode(const policy::MlpPolicy& policy, highway::Env& env, uint64_t seed,
-                                          bool stochastic_actions) {
+absl::StatusOr<EpisodeOutcome> DriveEpisode(highway::Env& env, uint64_t seed, const ActionChooser& choose,
+                                            const StepObserver& observe) {
   if (!env.error().empty()) return absl::FailedPreconditionError(absl::StrCat("highway env: ", env.error()));
-  std::mt19937_64 action_rng(DeriveSeed(seed, SeedStream::kActionSampling, 0, 0));
   EpisodeOutcome outcome;
   outcome.seed = seed;
   std::span<const float> observation = env.Reset(seed);
   while (true) {
-    absl::StatusOr<int> action =
-        stochastic_actions ? policy.SampleAction(observation, action_rng) : policy.Act(observation);
+    absl::StatusOr<int> action = choose(observation);
     if (!action.ok()) return action.status();
     const highway::StepResult& step = env.Step(*action);
     if (!env.error().empty()) {
@@ -31,6 +29,7 @@ absl::StatusOr<EpisodeOutcome> RunEpisode(const policy::MlpPolicy& policy, highw
     outcome.collision += step.rewards.collision;
     outcome.on_road += step.rewards.on_road;
     outcome.reward += step.reward;
+    if (observe) observe(step);
     if (step.terminated || step.truncated) {
       outcome.crashed = step.crashed;
       outcome.truncated = step.truncated && !step.terminated;
@@ -38,6 +37,14 @@ absl::StatusOr<EpisodeOutcome> RunEpisode(const policy::MlpPolicy& policy, highw
     }
     observation = step.observation;
   }
+}
+
+absl::StatusOr<EpisodeOutcome> RunEpisode(const policy::MlpPolicy& policy, highway::Env& env, uint64_t seed,
+                                          bool stochastic_actions) {
+  std::mt19937_64 action_rng(DeriveSeed(seed, SeedStream::kActionSampling, 0, 0));
+  return DriveEpisode(env, seed, [&](std::span<const float> observation) {
+    return stochastic_actions ? policy.SampleAction(observation, action_rng) : policy.Act(observation);
+  });
 }
 
 absl::StatusOr<PolicyEvaluation> EvaluatePolicy(const ProblemSpec& spec, std::span<const double> decision_vector,

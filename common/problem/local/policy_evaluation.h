@@ -12,6 +12,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -29,6 +30,17 @@ struct PolicyEvaluation {
   Eigen::Vector3d objectives;  // names: kObjectiveNames
   std::vector<EpisodeOutcome> episodes;  // in seed order
 };
+
+// Chooses the action for an observation (valid until the next Step).
+using ActionChooser = std::function<absl::StatusOr<int>(std::span<const float> observation)>;
+// Sees the result of each policy step.
+using StepObserver = std::function<void(const highway::StepResult& step)>;
+
+// One rollout: Reset(seed), then Step(choose(observation)) until terminated or
+// truncated, the reward components summed in time order. Every rollout of
+// the project goes through here, so all sum alike.
+absl::StatusOr<EpisodeOutcome> DriveEpisode(highway::Env& env, uint64_t seed, const ActionChooser& choose,
+                                            const StepObserver& observe = nullptr);
 
 // Runs one episode of `policy` in `env` (whose config must be the one the
 // policy was built for). Reusing one Env across episodes avoids reallocating.
