@@ -8,6 +8,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "common/io/file.h"
+#include "common/io/json_reader.h"
 #include "coordinator/experiment_output.h"
 #include "coordinator/experiment_run.h"
 #include "coordinator/morl_pg_run.h"
@@ -20,13 +21,12 @@ absl::StatusOr<std::optional<nlohmann::json>> CompletedSummary(const std::filesy
   const std::filesystem::path path = run_directory / "summary.json";
   std::error_code error;
   if (!std::filesystem::exists(path, error)) return std::optional<nlohmann::json>();
-  absl::StatusOr<std::string> text = io::ReadFile(path.string());
-  if (!text.ok()) return text.status();
-  nlohmann::json summary = nlohmann::json::parse(*text, nullptr, /*allow_exceptions=*/false);
-  if (summary.is_discarded() || !summary.is_object()) {
+  absl::StatusOr<nlohmann::json> summary = io::ReadJsonFile(path.string());
+  if (!summary.ok()) return summary.status();
+  if (!summary->is_object()) {
     return absl::FailedPreconditionError(absl::StrCat(path.string(), " is not a JSON object; delete the run directory to redo it"));
   }
-  return std::optional<nlohmann::json>(std::move(summary));
+  return std::optional<nlohmann::json>(*std::move(summary));
 }
 
 // The part of a summary that identifies what was run.
@@ -61,9 +61,9 @@ absl::Status CheckSuiteFile(const Suite& suite, const std::filesystem::path& dir
   absl::StatusOr<std::optional<nlohmann::json>> existing = [&]() -> absl::StatusOr<std::optional<nlohmann::json>> {
     std::error_code error;
     if (!std::filesystem::exists(path, error)) return std::optional<nlohmann::json>();
-    absl::StatusOr<std::string> text = io::ReadFile(path.string());
-    if (!text.ok()) return text.status();
-    return std::optional<nlohmann::json>(nlohmann::json::parse(*text, nullptr, /*allow_exceptions=*/false));
+    absl::StatusOr<nlohmann::json> existing = io::ReadJsonFile(path.string());
+    if (!existing.ok()) return existing.status();
+    return std::optional<nlohmann::json>(*std::move(existing));
   }();
   if (!existing.ok()) return existing.status();
   if (existing->has_value() && **existing != nlohmann::json(resolved)) {

@@ -7,6 +7,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
 #include "common/io/file.h"
+#include "common/io/json_reader.h"
 #include "common/moea/algorithm_registry.h"
 #include "common/policy/architecture.h"
 
@@ -234,8 +235,10 @@ ExperimentSettings ForRun(const ExperimentSettings& settings, const Suite& suite
 
 absl::StatusOr<Suite> ParseSuite(std::string_view json, std::string_view source, std::string_view default_name) {
   const Context context{std::string(source)};
-  const nlohmann::json document = nlohmann::json::parse(json, nullptr, /*allow_exceptions=*/false);
-  if (document.is_discarded()) return context.Error("not valid JSON");
+  absl::StatusOr<nlohmann::json> parsed =
+      io::ParseJson(absl::string_view(json.data(), json.size()), absl::string_view(source.data(), source.size()));
+  if (!parsed.ok()) return parsed.status();
+  const nlohmann::json& document = *parsed;
   if (!document.is_object()) return context.Error("expected a JSON object");
   if (absl::Status s = CheckKeys(document, {"name", "seed", "runs", "algorithms", "experiment", "baseline"}, context);
       !s.ok()) {
