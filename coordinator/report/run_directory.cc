@@ -10,6 +10,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_split.h"
 #include "common/io/file.h"
+#include "common/io/json_reader.h"
 #include "common/problem/objectives.h"
 #include "common/problem/seed_derivation.h"
 #include "coordinator/experiment_config.h"
@@ -64,14 +65,9 @@ absl::StatusOr<StoredRun> LoadRun(const std::string& directory) {
                                             "' is incomplete: no summary.json (it is written last, so the run did "
                                             "not finish; rerun it to complete it)"));
   }
-  absl::StatusOr<std::string> text = io::ReadFile(path);
-  if (!text.ok()) return text.status();
-  nlohmann::json summary;
-  try {
-    summary = nlohmann::json::parse(*text);
-  } catch (const nlohmann::json::exception& e) {
-    return absl::InvalidArgumentError(absl::StrCat(path, ": not valid JSON: ", e.what()));
-  }
+  absl::StatusOr<nlohmann::json> parsed = io::ReadJsonFile(path);
+  if (!parsed.ok()) return parsed.status();
+  const nlohmann::json summary = *std::move(parsed);
   if (!summary.is_object()) return absl::InvalidArgumentError(absl::StrCat(path, ": expected a JSON object"));
 
   StoredRun run;

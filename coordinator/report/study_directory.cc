@@ -9,7 +9,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
 #include "absl/strings/match.h"
-#include "common/io/file.h"
+#include "common/io/json_reader.h"
 
 namespace neuroaction::coordinator::report {
 namespace {
@@ -51,14 +51,9 @@ struct ExpectedGroup {
 };
 
 absl::StatusOr<std::vector<ExpectedGroup>> ExpectedFromSuite(const fs::path& suite_path) {
-  absl::StatusOr<std::string> text = io::ReadFile(suite_path.string());
-  if (!text.ok()) return text.status();
-  nlohmann::json suite;
-  try {
-    suite = nlohmann::json::parse(*text);
-  } catch (const nlohmann::json::exception& e) {
-    return absl::InvalidArgumentError(absl::StrCat(suite_path.string(), ": not valid JSON: ", e.what()));
-  }
+  absl::StatusOr<nlohmann::json> parsed = io::ReadJsonFile(suite_path.string());
+  if (!parsed.ok()) return parsed.status();
+  const nlohmann::json suite = *std::move(parsed);
   if (!suite.is_object() || !suite.contains("runs") || !suite["runs"].is_number_integer() ||
       !suite.contains("algorithms") || !suite["algorithms"].is_array()) {
     return absl::InvalidArgumentError(

@@ -68,10 +68,11 @@ class ReportCliTest : public ::testing::Test {
   static void SetUpTestSuite() {
     fs::remove_all(StudyRoot());
     fs::create_directories(StudyRoot());
+    report_ = new CommandResult{};  // stays failed (exit -1) if the suite cannot be made
     const CommandResult suite =
         RunCommand(Tool("experiment --suite smoke --local-workers 2 --out " + (StudyRoot() / "study").string()));
     ASSERT_EQ(suite.exit_code, 0) << suite.err;
-    report_ = new CommandResult(RunCommand(Tool("report " + (StudyRoot() / "study").string())));
+    *report_ = RunCommand(Tool("report " + (StudyRoot() / "study").string()));
   }
   static void TearDownTestSuite() {
     delete report_;

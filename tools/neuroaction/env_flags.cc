@@ -7,7 +7,6 @@
 #include "absl/strings/str_cat.h"
 #include "common/io/json_reader.h"
 #include "common/scenario/config_json.h"
-#include "common/scenario/json_fields.h"
 #include "nlohmann/json.hpp"
 #include "tools/neuroaction/flags.h"
 
