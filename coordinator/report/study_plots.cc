@@ -60,32 +60,34 @@ std::string Num(double value) { return metrics::FormatNumber(value); }
 }  // namespace
 
 absl::Status RunGnuplot(const std::string& directory, const std::string& script) {
+  // gnuplot runs in the plots directory (its scripts name files relative to
+  // it), with no shell in between, so no path is ever interpreted.
   const std::string log = (fs::path(directory) / (script + ".log")).string();
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addchdir_np(&actions, directory.c_str());
   posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-  const std::string chdir_script = absl::StrCat("cd ", Quoted(directory), " && exec gnuplot ", Quoted(script));
-  std::vector<std::string> argv_text = {"/bin/sh", "-c", chdir_script};
+  std::vector<std::string> argv_text = {"gnuplot", script};
   std::vector<char*> argv;
   for (std::string& text : argv_text) argv.push_back(text.data());
   argv.push_back(nullptr);
   pid_t pid = 0;
-  const int spawned = posix_spawn(&pid, "/bin/sh", &actions, nullptr, argv.data(), environ);
+  const int spawned = posix_spawnp(&pid, "gnuplot", &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
-  if (spawned != 0) return absl::InternalError(absl::StrCat("cannot start /bin/sh for gnuplot: ", std::strerror(spawned)));
+  if (spawned == ENOENT) {
+    return absl::FailedPreconditionError(
+        "gnuplot is not installed (apt-get install gnuplot-nox; deploy/install-deps.sh installs it)");
+  }
+  if (spawned != 0) return absl::InternalError(absl::StrCat("cannot start gnuplot: ", std::strerror(spawned)));
   int status = 0;
   while (waitpid(pid, &status, 0) < 0) {
     if (errno != EINTR) return absl::InternalError(absl::StrCat("waiting for gnuplot: ", std::strerror(errno)));
   }
-  absl::StatusOr<std::string> messages = io::ReadFile(log);
-  const std::string output = messages.ok() ? *messages : "";
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 127) {
-    return absl::FailedPreconditionError(
-        "gnuplot is not installed (apt-get install gnuplot-nox; deploy/install-deps.sh installs it)");
-  }
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    return absl::InternalError(absl::StrCat("gnuplot ", script, " in ", directory, " failed: ", output));
+    absl::StatusOr<std::string> messages = io::ReadFile(log);
+    return absl::InternalError(absl::StrCat("gnuplot ", script, " in ", directory,
+                                            " failed: ", messages.ok() ? *messages : "(no output)"));
   }
   return absl::OkStatus();
 }
