@@ -11,13 +11,17 @@ add_library(neuroaction_coordinator
   morl_pg_run.cc
   suite_config.cc
   experiment_suite.cc
+  sqlite_database.cc
+  sqlite_run_store.cc
+  run_directory.cc
 )
 neuroaction_strict(neuroaction_coordinator)
 target_include_directories(neuroaction_coordinator PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(neuroaction_coordinator
   PUBLIC neuroaction_problem neuroaction_baseline neuroaction_moea neuroaction_proto_messages neuroaction_metrics nlohmann_json::nlohmann_json
     absl::status absl::statusor
-  PRIVATE neuroaction_policy neuroaction_scenario neuroaction_io absl::strings spdlog::spdlog)
+  PRIVATE neuroaction_policy neuroaction_scenario neuroaction_io absl::strings spdlog::spdlog SQLite::SQLite3
+    protobuf::libprotobuf)
 
 # The distributed mode: a problem::Evaluator on gRPC workers (scheduling,
 # worker tracking, discovery) and the coordinator's own service

@@ -1,9 +1,12 @@
 // neuroaction-coordinator: runs a NeuroAction experiment. In the embedded
 // one-machine mode (the default) the episodes run on --local-workers threads
-// of this process.
+// of this process. Every generation is committed to DIR/run.sqlite; --resume
+// DIR continues a run that was stopped or killed.
 //
 //   neuroaction-coordinator [--config FILE] --out DIR [--local-workers N]
 //                           [--algorithm A] [--seed S] [--evaluations E] [--population P]
+//                           [--record-episodes]
+//   neuroaction-coordinator --resume DIR [--local-workers N]
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
@@ -18,8 +21,8 @@
 #include "common/cli/command_line.h"
 #include "common/problem/local/local_evaluator.h"
 #include "coordinator/experiment_config.h"
-#include "coordinator/experiment_output.h"
 #include "coordinator/experiment_run.h"
+#include "coordinator/run_directory.h"
 #include "spdlog/sinks/stdout_color_sinks.h"
 #include "spdlog/spdlog.h"
 
@@ -30,51 +33,85 @@ ABSL_FLAG(std::optional<std::string>, algorithm, std::nullopt, "Overrides the co
 ABSL_FLAG(std::optional<uint64_t>, seed, std::nullopt, "Overrides the config's run seed");
 ABSL_FLAG(std::optional<int>, evaluations, std::nullopt, "Overrides the config's evaluation budget");
 ABSL_FLAG(std::optional<int>, population, std::nullopt, "Overrides the config's population size");
+ABSL_FLAG(std::string, resume, "",
+          "Continues the run in this directory from its last committed generation (DIR/run.sqlite holds its "
+          "config; give no --config, --out or overrides)");
+ABSL_FLAG(bool, record_episodes, false, "Also record every evaluation's per-episode outcomes in DIR/run.sqlite");
 
 namespace {
+
+namespace coordinator = neuroaction::coordinator;
 
 constexpr char kUsage[] =
     "Runs a NeuroAction experiment.\n"
     "  neuroaction-coordinator [--config FILE] --out DIR [--local-workers N]\n"
-    "                          [--algorithm A] [--seed S] [--evaluations E] [--population P]";
+    "                          [--algorithm A] [--seed S] [--evaluations E] [--population P]\n"
+    "                          [--record-episodes]\n"
+    "  neuroaction-coordinator --resume DIR [--local-workers N]";
 
 int Fail(const absl::Status& status) {
   std::fprintf(stderr, "neuroaction-coordinator: %s\n", std::string(status.message()).c_str());
   return neuroaction::cli::ExitCode(status);
 }
 
-int Run() {
-  namespace coordinator = neuroaction::coordinator;
-  const std::string out = absl::GetFlag(FLAGS_out);
-  if (out.empty()) return Fail(absl::InvalidArgumentError("--out is required (the output directory)"));
-
+// The experiment of --config and the overrides.
+absl::StatusOr<coordinator::ExperimentSettings> NewExperiment() {
   neuroaction::proto::ExperimentConfig config;
   if (const std::string path = absl::GetFlag(FLAGS_config); !path.empty()) {
     absl::StatusOr<neuroaction::proto::ExperimentConfig> loaded = coordinator::LoadExperimentConfig(path);
-    if (!loaded.ok()) return Fail(loaded.status());
+    if (!loaded.ok()) return loaded.status();
     config = *std::move(loaded);
   }
   if (auto v = absl::GetFlag(FLAGS_algorithm)) config.set_algorithm(*v);
   if (auto v = absl::GetFlag(FLAGS_seed)) config.set_seed(*v);
   if (auto v = absl::GetFlag(FLAGS_evaluations)) config.set_evaluations(*v);
   if (auto v = absl::GetFlag(FLAGS_population)) config.set_population(*v);
-  absl::StatusOr<coordinator::ExperimentSettings> settings = coordinator::ResolveExperimentConfig(config);
-  if (!settings.ok()) return Fail(settings.status());
+  return coordinator::ResolveExperimentConfig(config);
+}
 
+int Run() {
+  const std::string resume = absl::GetFlag(FLAGS_resume);
+  const std::string out = absl::GetFlag(FLAGS_out);
+  if (!resume.empty() && (!out.empty() || !absl::GetFlag(FLAGS_config).empty() || absl::GetFlag(FLAGS_algorithm) ||
+                          absl::GetFlag(FLAGS_seed) || absl::GetFlag(FLAGS_evaluations) ||
+                          absl::GetFlag(FLAGS_population) || absl::GetFlag(FLAGS_record_episodes))) {
+    return Fail(absl::InvalidArgumentError(
+        "--resume DIR continues the experiment recorded in DIR/run.sqlite; it takes no --out, --config, "
+        "--algorithm, --seed, --evaluations, --population or --record-episodes"));
+  }
+  if (resume.empty() && out.empty()) {
+    return Fail(absl::InvalidArgumentError("--out is required (the output directory), or --resume DIR"));
+  }
   int workers = absl::GetFlag(FLAGS_local_workers);
   if (workers < 0 || workers > 1024) {
     return Fail(absl::InvalidArgumentError(absl::StrCat("--local-workers = ", workers, ": expected 0..1024")));
   }
   if (workers == 0) workers = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+
+  // A new run's store is created only once its evaluator exists, so that a
+  // run that cannot start leaves no run behind.
+  std::optional<coordinator::PreparedRun> run;
+  if (!resume.empty()) {
+    absl::StatusOr<coordinator::PreparedRun> resumed = coordinator::PrepareResumedRun(resume);
+    if (!resumed.ok()) return Fail(resumed.status());
+    run = *std::move(resumed);
+  }
+  absl::StatusOr<coordinator::ExperimentSettings> settings =
+      run.has_value() ? absl::StatusOr<coordinator::ExperimentSettings>(run->settings) : NewExperiment();
+  if (!settings.ok()) return Fail(settings.status());
   absl::StatusOr<std::unique_ptr<neuroaction::problem::LocalEvaluator>> evaluator =
       neuroaction::problem::LocalEvaluator::Create(settings->problem, workers);
   if (!evaluator.ok()) return Fail(evaluator.status());
-  spdlog::info("local evaluation on {} threads, output to {}", workers, out);
+  if (!run.has_value()) {
+    absl::StatusOr<coordinator::PreparedRun> created = coordinator::PrepareNewRun(
+        out, *settings, coordinator::RunStoreOptions{.record_episodes = absl::GetFlag(FLAGS_record_episodes)});
+    if (!created.ok()) return Fail(created.status());
+    run = *std::move(created);
+  }
+  spdlog::info("local evaluation on {} threads, run directory {}", workers, run->directory);
 
-  absl::StatusOr<coordinator::ExperimentResult> result = coordinator::RunExperiment(*settings, **evaluator);
+  absl::StatusOr<coordinator::ExperimentResult> result = coordinator::RunInDirectory(*run, **evaluator);
   if (!result.ok()) return Fail(result.status());
-  if (absl::Status s = coordinator::WriteExperimentOutput(*settings, *result, out); !s.ok()) return Fail(s);
-  spdlog::info("wrote {}/summary.json", out);
   return 0;
 }
 

@@ -26,7 +26,7 @@ RUN cmake -S /src -B /build -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 FROM ${BASE_IMAGE} AS runtime-base
 RUN apt-get update \
     && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
-        libgrpc++1.51 libprotobuf32 libabsl20220623 libspdlog1.10 libfmt9 \
+        libgrpc++1.51 libprotobuf32 libabsl20220623 libspdlog1.10 libfmt9 libsqlite3-0 \
     && rm -rf /var/lib/apt/lists/* /var/cache/apt/archives/*.deb \
     && useradd --uid 10001 --user-group --home-dir /runs --shell /usr/sbin/nologin neuroaction \
     && mkdir -p /runs && chown neuroaction:neuroaction /runs

@@ -11,7 +11,7 @@ packages=(
   libgrpc++-dev protobuf-compiler-grpc libprotobuf-dev protobuf-compiler
   libeigen3-dev libabsl-dev libspdlog-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libcairo2-dev nlohmann-json3-dev zlib1g-dev
+  libcairo2-dev nlohmann-json3-dev zlib1g-dev libsqlite3-dev
 )
 if [ "${1:-}" != --build-only ]; then
   packages+=(

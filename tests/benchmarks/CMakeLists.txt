@@ -19,6 +19,11 @@ add_executable(bench_experiment bench_experiment.cc)
 neuroaction_strict(bench_experiment)
 target_link_libraries(bench_experiment PRIVATE neuroaction_coordinator neuroaction_problem_local spdlog::spdlog)
 
+# DIR/run.sqlite's size and commit time for long runs (docs/benchmarks.md, "Run store").
+add_executable(bench_run_store bench_run_store.cc)
+neuroaction_strict(bench_run_store)
+target_link_libraries(bench_run_store PRIVATE neuroaction_coordinator neuroaction_cli absl::flags absl::strings)
+
 
 # Policy forward pass and encoding (Google Benchmark).
 find_package(benchmark QUIET)

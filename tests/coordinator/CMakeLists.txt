@@ -2,10 +2,15 @@ neuroaction_test(coordinator_config_test SOURCES experiment_config_test.cc LIBS 
 neuroaction_test(coordinator_loop_test SOURCES generation_loop_test.cc LIBS neuroaction_coordinator neuroaction_problem_local)
 neuroaction_test(coordinator_run_observer_test SOURCES run_observer_test.cc
   LIBS neuroaction_coordinator neuroaction_problem_local)
+neuroaction_test(coordinator_run_store_test SOURCES sqlite_run_store_test.cc LIBS neuroaction_coordinator)
 # Runs the real binary as a subprocess (NEUROACTION_BIN_DIR).
 neuroaction_test(coordinator_binary_test SOURCES coordinator_binary_test.cc LIBS nlohmann_json::nlohmann_json)
+# Kills the real binary mid-run and resumes it; reads run.sqlite directly.
+neuroaction_test(coordinator_resume_test SOURCES coordinator_resume_test.cc
+  LIBS nlohmann_json::nlohmann_json SQLite::SQLite3)
 if(TARGET neuroaction-coordinator)
   add_dependencies(coordinator_binary_test neuroaction-coordinator)
+  add_dependencies(coordinator_resume_test neuroaction-coordinator)
 endif()
 neuroaction_test(coordinator_morl_pg_run_test SOURCES morl_pg_run_test.cc LIBS neuroaction_coordinator neuroaction_problem_local neuroaction_io neuroaction_policy)
 neuroaction_test(coordinator_suite_config_test SOURCES suite_config_test.cc LIBS neuroaction_coordinator)
