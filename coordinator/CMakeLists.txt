@@ -13,6 +13,7 @@ add_library(neuroaction_coordinator
   experiment_suite.cc
   sqlite_database.cc
   sqlite_run_store.cc
+  run_directory_lock.cc
   run_directory.cc
 )
 neuroaction_strict(neuroaction_coordinator)

@@ -5,7 +5,7 @@
 //
 //   neuroaction-coordinator [--config FILE] --out DIR [--local-workers N]
 //                           [--algorithm A] [--seed S] [--evaluations E] [--population P]
-//                           [--record-episodes]
+//                           [--record-episodes] [--overwrite]
 //   neuroaction-coordinator --resume DIR [--local-workers N]
 #include <algorithm>
 #include <cstdint>
@@ -36,6 +36,9 @@ ABSL_FLAG(std::optional<int>, population, std::nullopt, "Overrides the config's 
 ABSL_FLAG(std::string, resume, "",
           "Continues the run in this directory from its last committed generation (DIR/run.sqlite holds its "
           "config; give no --config, --out or overrides)");
+ABSL_FLAG(bool, overwrite, false,
+          "Start afresh in an --out directory that holds a run (its run files are removed; without it such a "
+          "directory is refused)");
 ABSL_FLAG(bool, record_episodes, false, "Also record every evaluation's per-episode outcomes in DIR/run.sqlite");
 
 namespace {
@@ -46,7 +49,7 @@ constexpr char kUsage[] =
     "Runs a NeuroAction experiment.\n"
     "  neuroaction-coordinator [--config FILE] --out DIR [--local-workers N]\n"
     "                          [--algorithm A] [--seed S] [--evaluations E] [--population P]\n"
-    "                          [--record-episodes]\n"
+    "                          [--record-episodes] [--overwrite]\n"
     "  neuroaction-coordinator --resume DIR [--local-workers N]";
 
 int Fail(const absl::Status& status) {
@@ -69,46 +72,44 @@ absl::StatusOr<coordinator::ExperimentSettings> NewExperiment() {
   return coordinator::ResolveExperimentConfig(config);
 }
 
-int Run() {
+// The run directory: a new run of --config and the overrides in --out, or
+// the run in --resume as its store recorded it; locked and writable.
+absl::StatusOr<coordinator::PreparedRun> PrepareRun() {
   const std::string resume = absl::GetFlag(FLAGS_resume);
   const std::string out = absl::GetFlag(FLAGS_out);
-  if (!resume.empty() && (!out.empty() || !absl::GetFlag(FLAGS_config).empty() || absl::GetFlag(FLAGS_algorithm) ||
-                          absl::GetFlag(FLAGS_seed) || absl::GetFlag(FLAGS_evaluations) ||
-                          absl::GetFlag(FLAGS_population) || absl::GetFlag(FLAGS_record_episodes))) {
-    return Fail(absl::InvalidArgumentError(
-        "--resume DIR continues the experiment recorded in DIR/run.sqlite; it takes no --out, --config, "
-        "--algorithm, --seed, --evaluations, --population or --record-episodes"));
+  if (!resume.empty()) {
+    if (!out.empty() || !absl::GetFlag(FLAGS_config).empty() || absl::GetFlag(FLAGS_algorithm) ||
+        absl::GetFlag(FLAGS_seed) || absl::GetFlag(FLAGS_evaluations) || absl::GetFlag(FLAGS_population) ||
+        absl::GetFlag(FLAGS_record_episodes) || absl::GetFlag(FLAGS_overwrite)) {
+      return absl::InvalidArgumentError(
+          "--resume DIR continues the experiment recorded in DIR/run.sqlite; it takes no --out, --config, "
+          "--algorithm, --seed, --evaluations, --population, --record-episodes or --overwrite");
+    }
+    return coordinator::PrepareResumedRun(resume);
   }
-  if (resume.empty() && out.empty()) {
-    return Fail(absl::InvalidArgumentError("--out is required (the output directory), or --resume DIR"));
-  }
+  if (out.empty()) return absl::InvalidArgumentError("--out is required (the output directory), or --resume DIR");
+  absl::StatusOr<coordinator::ExperimentSettings> settings = NewExperiment();
+  if (!settings.ok()) return settings.status();
+  return coordinator::PrepareNewRun(
+      out, *settings,
+      {.overwrite = absl::GetFlag(FLAGS_overwrite), .store = {.record_episodes = absl::GetFlag(FLAGS_record_episodes)}});
+}
+
+int Run() {
   int workers = absl::GetFlag(FLAGS_local_workers);
   if (workers < 0 || workers > 1024) {
     return Fail(absl::InvalidArgumentError(absl::StrCat("--local-workers = ", workers, ": expected 0..1024")));
   }
   if (workers == 0) workers = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-
-  // A new run's store is created only once its evaluator exists, so that a
-  // run that cannot start leaves no run behind.
-  std::optional<coordinator::PreparedRun> run;
-  if (!resume.empty()) {
-    absl::StatusOr<coordinator::PreparedRun> resumed = coordinator::PrepareResumedRun(resume);
-    if (!resumed.ok()) return Fail(resumed.status());
-    run = *std::move(resumed);
-  }
-  absl::StatusOr<coordinator::ExperimentSettings> settings =
-      run.has_value() ? absl::StatusOr<coordinator::ExperimentSettings>(run->settings) : NewExperiment();
-  if (!settings.ok()) return Fail(settings.status());
+  // Before any evaluation: a run directory that cannot be made, written or
+  // locked, or that holds another run, stops the run here.
+  absl::StatusOr<coordinator::PreparedRun> run = PrepareRun();
+  if (!run.ok()) return Fail(run.status());
+  const coordinator::ExperimentSettings& settings = run->settings;
   absl::StatusOr<std::unique_ptr<neuroaction::problem::LocalEvaluator>> evaluator =
-      neuroaction::problem::LocalEvaluator::Create(settings->problem, workers);
+      neuroaction::problem::LocalEvaluator::Create(settings.problem, workers);
   if (!evaluator.ok()) return Fail(evaluator.status());
-  if (!run.has_value()) {
-    absl::StatusOr<coordinator::PreparedRun> created = coordinator::PrepareNewRun(
-        out, *settings, coordinator::RunStoreOptions{.record_episodes = absl::GetFlag(FLAGS_record_episodes)});
-    if (!created.ok()) return Fail(created.status());
-    run = *std::move(created);
-  }
-  spdlog::info("local evaluation on {} threads, run directory {}", workers, run->directory);
+  spdlog::info("local evaluation on {} threads, output to {}", workers, run->directory);
 
   absl::StatusOr<coordinator::ExperimentResult> result = coordinator::RunInDirectory(*run, **evaluator);
   if (!result.ok()) return Fail(result.status());

@@ -12,7 +12,8 @@ bash deploy/install-deps.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo
 cmake --build build -j"$(nproc)" --target neuroaction neuroaction-coordinator
 
-build/bin/neuroaction-coordinator --out "$run_dir" --local-workers "$(nproc)"
+# --overwrite: running the main job again starts its run afresh.
+build/bin/neuroaction-coordinator --out "$run_dir" --overwrite --local-workers "$(nproc)"
 # The knee of the front on the held-out test objectives, driven on the run's
 # first test seed (the same seeds its front_test was measured on).
 knee=$(build/bin/neuroaction select "$run_dir" --knee --on test)

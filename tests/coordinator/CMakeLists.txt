@@ -8,9 +8,12 @@ neuroaction_test(coordinator_binary_test SOURCES coordinator_binary_test.cc LIBS
 # Kills the real binary mid-run and resumes it; reads run.sqlite directly.
 neuroaction_test(coordinator_resume_test SOURCES coordinator_resume_test.cc
   LIBS nlohmann_json::nlohmann_json SQLite::SQLite3)
+# --out, --overwrite, --resume and the lock file through the real binary.
+neuroaction_test(coordinator_run_directory_test SOURCES run_directory_test.cc LIBS nlohmann_json::nlohmann_json)
 if(TARGET neuroaction-coordinator)
   add_dependencies(coordinator_binary_test neuroaction-coordinator)
   add_dependencies(coordinator_resume_test neuroaction-coordinator)
+  add_dependencies(coordinator_run_directory_test neuroaction-coordinator)
 endif()
 neuroaction_test(coordinator_morl_pg_run_test SOURCES morl_pg_run_test.cc LIBS neuroaction_coordinator neuroaction_problem_local neuroaction_io neuroaction_policy)
 neuroaction_test(coordinator_suite_config_test SOURCES suite_config_test.cc LIBS neuroaction_coordinator)

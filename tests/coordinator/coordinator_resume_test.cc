@@ -232,7 +232,8 @@ TEST_F(CoordinatorResumeTest, ResumeNeedsARunAndTakesNoExperimentFlags) {
   const neuroaction::testing::CommandResult again =
       RunBinary("neuroaction-coordinator", "--config " + config + " --out " + out);
   EXPECT_NE(again.exit_code, 0);
-  EXPECT_NE(again.err.find(out + " holds a run already (run.sqlite): continue it with --resume " + out),
+  EXPECT_NE(again.err.find(out + " holds a run already (summary.json, run.sqlite, generations.csv, front.csv, "
+                                 "layout.json, policies): continue it with --resume " + out),
             std::string::npos)
       << again.err;
 }
