@@ -6,6 +6,7 @@ add_library(neuroaction_coordinator
   experiment_algorithm.cc
   front.cc
   generation_loop.cc
+  interruptible_evaluator.cc
   experiment_run.cc
   experiment_output.cc
   morl_pg_run.cc
@@ -26,8 +27,8 @@ target_link_libraries(neuroaction_coordinator
 
 # The distributed mode: a problem::Evaluator on gRPC workers (scheduling,
 # worker tracking, discovery) and the coordinator's own service
-# (registration, heartbeat, status). Separate from neuroaction_coordinator so
-# that the generation loop never links gRPC.
+# (registration, heartbeat, status from a RunObserver). Separate from
+# neuroaction_coordinator so that the generation loop never links gRPC.
 add_library(neuroaction_coordinator_remote
   batch_scheduler.cc
   worker_pool.cc
@@ -35,17 +36,19 @@ add_library(neuroaction_coordinator_remote
   remote_evaluator.cc
   worker_discovery.cc
   coordinator_service.cc
+  run_status.cc
+  coordinator_server.cc
 )
 neuroaction_strict(neuroaction_coordinator_remote)
 target_include_directories(neuroaction_coordinator_remote PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(neuroaction_coordinator_remote
-  PUBLIC neuroaction_problem neuroaction_proto_services gRPC::grpc++ Eigen3::Eigen absl::status absl::statusor
+  PUBLIC neuroaction_coordinator neuroaction_problem neuroaction_proto_services gRPC::grpc++ Eigen3::Eigen absl::status absl::statusor
   PRIVATE neuroaction_service neuroaction_wire neuroaction_policy absl::strings absl::str_format spdlog::spdlog)
 
 add_executable(neuroaction-coordinator main.cc)
 neuroaction_strict(neuroaction-coordinator)
 target_link_libraries(neuroaction-coordinator PRIVATE
-  neuroaction_coordinator neuroaction_problem_local neuroaction_cli absl::flags absl::strings
-  spdlog::spdlog)
+  neuroaction_coordinator neuroaction_coordinator_remote neuroaction_problem_local neuroaction_cli absl::flags
+  absl::strings spdlog::spdlog)
 
 add_subdirectory(report)

@@ -1,15 +1,26 @@
 // neuroaction-coordinator: runs a NeuroAction experiment. In the embedded
 // one-machine mode (the default) the episodes run on --local-workers threads
-// of this process. Every generation is committed to DIR/run.sqlite; --resume
-// DIR continues a run that was stopped or killed.
+// of this process; with --workers they run on neuroaction-worker processes
+// (coordinator/remote_evaluator.h). --listen serves registration, heartbeat,
+// status, health and reflection. Every generation is committed to
+// DIR/run.sqlite; --resume DIR continues a run that was stopped or killed.
+// SIGTERM/SIGINT end the run after the generation in progress (a second
+// signal, or no worker to finish it: at once) and exit 1.
 //
-//   neuroaction-coordinator [--config FILE] --out DIR [--local-workers N]
+//   neuroaction-coordinator [--config FILE] --out DIR [--local-workers N | --workers ADDR,...]
+//                           [--listen HOST:PORT] [--worker-timeout S] [--batch-timeout S]
 //                           [--algorithm A] [--seed S] [--evaluations E] [--population P]
 //                           [--record-episodes] [--overwrite]
-//   neuroaction-coordinator --resume DIR [--local-workers N]
+//   neuroaction-coordinator --resume DIR [--local-workers N | --workers ADDR,...] [--listen HOST:PORT]
+#include <string.h>
+
 #include <algorithm>
+#include <atomic>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <thread>
@@ -20,15 +31,33 @@
 #include "absl/strings/str_cat.h"
 #include "common/cli/command_line.h"
 #include "common/problem/local/local_evaluator.h"
+#include "coordinator/coordinator_server.h"
 #include "coordinator/experiment_config.h"
 #include "coordinator/experiment_run.h"
+#include "coordinator/interruptible_evaluator.h"
+#include "coordinator/remote_evaluator.h"
 #include "coordinator/run_directory.h"
+#include "coordinator/run_status.h"
+#include "coordinator/signal_watcher.h"
+#include "coordinator/worker_discovery.h"
 #include "spdlog/sinks/stdout_color_sinks.h"
 #include "spdlog/spdlog.h"
 
 ABSL_FLAG(std::string, config, "", "Experiment config (JSON, proto/experiment.proto); default: the paper's settings");
 ABSL_FLAG(std::string, out, "", "Output directory (created if missing); required");
 ABSL_FLAG(int, local_workers, 0, "Evaluation threads in this process; 0 = one per hardware thread");
+ABSL_FLAG(std::string, workers, "",
+          "Evaluate on neuroaction-worker processes instead: HOST:PORT,HOST:PORT,... and/or dns:///NAME:PORT (every "
+          "address of NAME, re-resolved every --dns-refresh s), or 'registered' (only workers started with "
+          "--coordinator, which needs --listen)");
+ABSL_FLAG(std::string, listen, "",
+          "HOST:PORT to serve worker registration, heartbeats, status (neuroaction-status), health and reflection");
+ABSL_FLAG(double, worker_timeout, 60,
+          "Seconds the run waits while no worker is ready before it fails (the checkpoint stays for --resume)");
+ABSL_FLAG(double, batch_timeout, 30,
+          "Deadline in seconds of one batch sent to a worker; a worker that misses it is marked failed and its "
+          "batch goes to others");
+ABSL_FLAG(double, dns_refresh, 5, "Seconds between two resolutions of a dns:/// worker name");
 ABSL_FLAG(std::optional<std::string>, algorithm, std::nullopt, "Overrides the config's algorithm");
 ABSL_FLAG(std::optional<uint64_t>, seed, std::nullopt, "Overrides the config's run seed");
 ABSL_FLAG(std::optional<int>, evaluations, std::nullopt, "Overrides the config's evaluation budget");
@@ -47,10 +76,12 @@ namespace coordinator = neuroaction::coordinator;
 
 constexpr char kUsage[] =
     "Runs a NeuroAction experiment.\n"
-    "  neuroaction-coordinator [--config FILE] --out DIR [--local-workers N]\n"
+    "  neuroaction-coordinator [--config FILE] --out DIR [--local-workers N | --workers ADDR,ADDR,... |\n"
+    "                          --workers dns:///NAME:PORT | --workers registered] [--listen HOST:PORT]\n"
+    "                          [--worker-timeout S] [--batch-timeout S] [--dns-refresh S]\n"
     "                          [--algorithm A] [--seed S] [--evaluations E] [--population P]\n"
     "                          [--record-episodes] [--overwrite]\n"
-    "  neuroaction-coordinator --resume DIR [--local-workers N]";
+    "  neuroaction-coordinator --resume DIR [--local-workers N | --workers ...] [--listen HOST:PORT]";
 
 int Fail(const absl::Status& status) {
   std::fprintf(stderr, "neuroaction-coordinator: %s\n", std::string(status.message()).c_str());
@@ -95,24 +126,119 @@ absl::StatusOr<coordinator::PreparedRun> PrepareRun() {
       {.overwrite = absl::GetFlag(FLAGS_overwrite), .store = {.record_episodes = absl::GetFlag(FLAGS_record_episodes)}});
 }
 
-int Run() {
-  int workers = absl::GetFlag(FLAGS_local_workers);
-  if (workers < 0 || workers > 1024) {
-    return Fail(absl::InvalidArgumentError(absl::StrCat("--local-workers = ", workers, ": expected 0..1024")));
+// The run's evaluator: threads of this process (embedded), or worker
+// processes found through --workers and registration.
+struct Evaluation {
+  std::unique_ptr<neuroaction::problem::LocalEvaluator> local;
+  std::unique_ptr<coordinator::RemoteEvaluator> remote;
+  std::unique_ptr<coordinator::WorkerDiscovery> discovery;  // feeds *remote; destroyed first
+  std::string description;                                   // for the log
+  neuroaction::problem::Evaluator& evaluator() const {
+    return remote ? static_cast<neuroaction::problem::Evaluator&>(*remote) : *local;
   }
-  if (workers == 0) workers = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+};
+
+absl::StatusOr<Evaluation> MakeEvaluation(const neuroaction::problem::ProblemSpec& problem) {
+  Evaluation evaluation;
+  const std::string workers_flag = absl::GetFlag(FLAGS_workers);
+  if (workers_flag.empty()) {
+    int threads = absl::GetFlag(FLAGS_local_workers);
+    if (threads < 0 || threads > 1024) {
+      return absl::InvalidArgumentError(absl::StrCat("--local-workers = ", threads, ": expected 0..1024"));
+    }
+    if (threads == 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    absl::StatusOr<std::unique_ptr<neuroaction::problem::LocalEvaluator>> local =
+        neuroaction::problem::LocalEvaluator::Create(problem, threads);
+    if (!local.ok()) return local.status();
+    evaluation.local = *std::move(local);
+    evaluation.description = absl::StrCat("local evaluation on ", threads, " threads");
+    return evaluation;
+  }
+  if (absl::GetFlag(FLAGS_local_workers) != 0) {
+    return absl::InvalidArgumentError(
+        "--local-workers and --workers exclude each other: evaluation runs either in this process or on workers");
+  }
+  coordinator::WorkerSources sources;
+  if (workers_flag == "registered") {
+    if (absl::GetFlag(FLAGS_listen).empty()) {
+      return absl::InvalidArgumentError("--workers registered needs --listen HOST:PORT (where workers register)");
+    }
+  } else {
+    absl::StatusOr<coordinator::WorkerSources> parsed = coordinator::ParseWorkerSources(workers_flag);
+    if (!parsed.ok()) return parsed.status();
+    sources = *std::move(parsed);
+  }
+  const double dns_refresh = absl::GetFlag(FLAGS_dns_refresh);
+  if (!(dns_refresh > 0)) {
+    return absl::InvalidArgumentError(absl::StrCat("--dns-refresh = ", dns_refresh, ": expected seconds > 0"));
+  }
+  coordinator::RemoteEvaluatorOptions options;
+  options.worker_timeout_seconds = absl::GetFlag(FLAGS_worker_timeout);
+  options.batch_timeout_seconds = absl::GetFlag(FLAGS_batch_timeout);
+  absl::StatusOr<std::unique_ptr<coordinator::RemoteEvaluator>> remote =
+      coordinator::RemoteEvaluator::Create(problem, options);
+  if (!remote.ok()) return remote.status();
+  evaluation.remote = *std::move(remote);
+  evaluation.discovery = std::make_unique<coordinator::WorkerDiscovery>(sources, *evaluation.remote, dns_refresh);
+  evaluation.description = absl::StrCat("evaluation on workers (", workers_flag, ")");
+  return evaluation;
+}
+
+int Run(const sigset_t& stop_signals) {
   // Before any evaluation: a run directory that cannot be made, written or
   // locked, or that holds another run, stops the run here.
   absl::StatusOr<coordinator::PreparedRun> run = PrepareRun();
   if (!run.ok()) return Fail(run.status());
   const coordinator::ExperimentSettings& settings = run->settings;
-  absl::StatusOr<std::unique_ptr<neuroaction::problem::LocalEvaluator>> evaluator =
-      neuroaction::problem::LocalEvaluator::Create(settings.problem, workers);
-  if (!evaluator.ok()) return Fail(evaluator.status());
-  spdlog::info("local evaluation on {} threads, output to {}", workers, run->directory);
+  absl::StatusOr<Evaluation> evaluation = MakeEvaluation(settings.problem);
+  if (!evaluation.ok()) return Fail(evaluation.status());
+  coordinator::RemoteEvaluator* remote = evaluation->remote.get();
+  coordinator::InterruptibleEvaluator evaluator(evaluation->evaluator());
+  spdlog::info("{}, run directory {}", evaluation->description, run->directory);
 
-  absl::StatusOr<coordinator::ExperimentResult> result = coordinator::RunInDirectory(*run, **evaluator);
-  if (!result.ok()) return Fail(result.status());
+  // The store commits each generation before the board sees it.
+  const std::string run_id = std::filesystem::path(run->directory).lexically_normal().filename().string();
+  coordinator::RunStatusBoard board(run_id.empty() ? run->directory : run_id, settings.algorithm,
+                                    settings.evaluations, /*checkpointed=*/true);
+  std::unique_ptr<coordinator::CoordinatorServer> server;
+  if (const std::string listen = absl::GetFlag(FLAGS_listen); !listen.empty()) {
+    absl::StatusOr<std::unique_ptr<coordinator::CoordinatorServer>> started =
+        coordinator::CoordinatorServer::Start(listen, board.Snapshot(false).run_id(), board, remote);
+    if (!started.ok()) return Fail(started.status());
+    server = *std::move(started);
+    spdlog::info("serving registration, status and health on {}", server->address());
+  }
+
+  std::atomic<bool> interrupted{false};
+  coordinator::SignalWatcher watcher(stop_signals, [&](int signal, int count) {
+    interrupted = true;
+    const std::string reason = absl::StrCat("interrupted by SIG", sigabbrev_np(signal));
+    evaluator.Interrupt(reason);
+    if (count > 1 && remote == nullptr) {
+      // Threads of this process cannot drop a batch half done; every
+      // finished generation is committed already.
+      spdlog::warn("{} again: stopping at once", reason);
+      std::_Exit(1);
+    }
+    if (remote != nullptr && (count > 1 || remote->waiting_for_workers())) {
+      spdlog::warn("{}: stopping now, work in flight is abandoned", reason);
+      remote->Stop(reason);
+    } else {
+      spdlog::warn("{}: finishing the generation in progress, then stopping (again to stop at once)", reason);
+    }
+  });
+
+  absl::StatusOr<coordinator::ExperimentResult> result = coordinator::RunInDirectory(*run, evaluator, {&board});
+  if (!result.ok()) {
+    std::string message(result.status().message());
+    if (result.status().code() == absl::StatusCode::kUnavailable) {
+      absl::StrAppend(&message, "; start workers (or fix --workers) and resume with --resume ", run->directory);
+    } else if (interrupted) {
+      absl::StrAppend(&message, "; resume with --resume ", run->directory);
+    }
+    // A run cut short is a failure while running (exit 1), whatever its code.
+    return Fail(absl::Status(interrupted ? absl::StatusCode::kCancelled : result.status().code(), message));
+  }
   return 0;
 }
 
@@ -129,5 +255,7 @@ int main(int argc, char** argv) {
   // Progress goes to stderr so that stdout stays free for scripts.
   spdlog::set_default_logger(spdlog::stderr_color_mt("coordinator"));
   spdlog::set_pattern("[%H:%M:%S.%e] %v");
-  return Run();
+  // Blocked before any thread starts, so that only the SignalWatcher sees them.
+  const sigset_t stop_signals = coordinator::BlockStopSignals();
+  return Run(stop_signals);
 }

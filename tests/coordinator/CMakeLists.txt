@@ -27,3 +27,15 @@ neuroaction_test(coordinator_remote_evaluator_test SOURCES remote_evaluator_test
 if(TARGET neuroaction-worker)
   add_dependencies(coordinator_remote_evaluator_test neuroaction-worker)
 endif()
+# The distributed mode end to end: neuroaction-coordinator, neuroaction-worker
+# and neuroaction-status as real processes on loopback (and, where network
+# namespaces can be made, on veth links between them).
+neuroaction_test(coordinator_distributed_test SOURCES distributed_test.cc
+  LIBS nlohmann_json::nlohmann_json SQLite::SQLite3)
+neuroaction_test(coordinator_netns_test SOURCES netns_test.cc LIBS nlohmann_json::nlohmann_json SQLite::SQLite3)
+foreach(binary neuroaction-coordinator neuroaction-worker neuroaction-status)
+  if(TARGET ${binary})
+    add_dependencies(coordinator_distributed_test ${binary})
+    add_dependencies(coordinator_netns_test ${binary})
+  endif()
+endforeach()

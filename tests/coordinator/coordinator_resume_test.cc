@@ -20,12 +20,14 @@
 #include "gtest/gtest.h"
 #include "nlohmann/json.hpp"
 #include "tests/support/binary_test.h"
+#include "tests/support/sqlite_rows.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
 using neuroaction::testing::ReadText;
+using neuroaction::testing::Rows;
 
 // 30 generations of 20 candidates: a few seconds on one thread, long enough
 // to be killed in the middle.
@@ -39,54 +41,6 @@ std::set<std::string> Files(const fs::path& root) {
     if (entry.is_regular_file()) files.insert(fs::relative(entry.path(), root).string());
   }
   return files;
-}
-
-// One value of every column of every row of `sql`, typed and exact (REALs
-// by their bits), so two databases compare equal only if their rows do.
-std::vector<std::string> Rows(const fs::path& database, const std::string& sql) {
-  sqlite3* db = nullptr;
-  std::vector<std::string> rows;
-  if (sqlite3_open_v2(database.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
-    ADD_FAILURE() << database << ": " << sqlite3_errmsg(db);
-    sqlite3_close(db);
-    return rows;
-  }
-  sqlite3_stmt* statement = nullptr;
-  if (sqlite3_prepare_v2(db, sql.c_str(), -1, &statement, nullptr) != SQLITE_OK) {
-    ADD_FAILURE() << sql << ": " << sqlite3_errmsg(db);
-  } else {
-    int code = SQLITE_ROW;
-    while ((code = sqlite3_step(statement)) == SQLITE_ROW) {
-      std::ostringstream row;
-      for (int c = 0; c < sqlite3_column_count(statement); ++c) {
-        switch (sqlite3_column_type(statement, c)) {
-          case SQLITE_INTEGER:
-            row << "i" << sqlite3_column_int64(statement, c);
-            break;
-          case SQLITE_FLOAT: {
-            const double value = sqlite3_column_double(statement, c);
-            uint64_t bits = 0;
-            std::memcpy(&bits, &value, sizeof bits);
-            row << "f" << bits;
-            break;
-          }
-          case SQLITE_NULL:
-            row << "null";
-            break;
-          default:  // text and blobs, by their bytes
-            row << "b"
-                << std::string(static_cast<const char*>(sqlite3_column_blob(statement, c)),
-                               static_cast<size_t>(sqlite3_column_bytes(statement, c)));
-        }
-        row << "|";
-      }
-      rows.push_back(row.str());
-    }
-    if (code != SQLITE_DONE) ADD_FAILURE() << sql << ": " << sqlite3_errmsg(db);
-  }
-  sqlite3_finalize(statement);
-  sqlite3_close(db);
-  return rows;
 }
 
 // The last committed generation, or -1 while the store cannot be read yet.
