@@ -13,7 +13,7 @@ absl::StatusOr<std::unique_ptr<moea::Algorithm>> MakeExperimentAlgorithm(
   moea::AlgorithmSetup setup;
   setup.bounds.lower = Eigen::VectorXd::Constant(dimension, settings.lower_bound);
   setup.bounds.upper = Eigen::VectorXd::Constant(dimension, settings.upper_bound);
-  setup.num_objectives = problem::kObjectiveCount;
+  setup.num_objectives = static_cast<int>(settings.reference_point.size());
   setup.population_size = settings.population;
   setup.seed = algorithm_seed;
   setup.initial_population = initial_population;

@@ -260,14 +260,25 @@ absl::StatusOr<ExperimentSettings> ResolveExperimentConfig(const ExperimentConfi
   }
   settings.problem.scaling = *scaling;
 
+  const std::string set_name = config.has_objective_set() ? config.objective_set() : "paper";
+  absl::StatusOr<problem::ObjectiveSet> set = problem::ParseObjectiveSet(set_name);
+  if (!set.ok()) {
+    return FieldError("objective_set", Quoted(set_name), "\"paper\", \"collision-constraint\" or \"lane-changes\"");
+  }
+  settings.objective_set = *set;
+  const std::vector<std::string> objective_names = problem::ObjectiveNamesOf(settings.objective_set);
+  const int objectives = static_cast<int>(objective_names.size());
   if (config.reference_point_size() == 0) {
-    settings.reference_point = problem::DefaultReferencePoint(settings.problem.scaling, settings.problem.env);
+    settings.reference_point =
+        problem::DefaultObjectiveSetReference(settings.objective_set, settings.problem.scaling, settings.problem.env);
   } else {
-    if (config.reference_point_size() != problem::kObjectiveCount) {
+    if (config.reference_point_size() != objectives) {
       return FieldError("reference_point", absl::StrCat(config.reference_point_size(), " values"),
-                        "3 values (speed, right_lane, collision) or none for the default");
+                        absl::StrCat(objectives, " values (", absl::StrJoin(objective_names, ", "),
+                                     ") or none for the default"));
     }
-    for (int k = 0; k < problem::kObjectiveCount; ++k) {
+    settings.reference_point.resize(objectives);
+    for (int k = 0; k < objectives; ++k) {
       if (!std::isfinite(config.reference_point(k))) {
         return FieldError(absl::StrCat("reference_point[", k, "]"), metrics::FormatNumber(config.reference_point(k)),
                           "a finite number");
@@ -299,7 +310,14 @@ ExperimentConfig ResolvedConfig(const ExperimentSettings& settings) {
   config.mutable_bounds()->set_lower(settings.lower_bound);
   config.mutable_bounds()->set_upper(settings.upper_bound);
   config.set_objective_scaling(problem::ObjectiveScalingName(settings.problem.scaling));
-  for (int k = 0; k < problem::kObjectiveCount; ++k) config.add_reference_point(settings.reference_point[k]);
+  for (Eigen::Index k = 0; k < settings.reference_point.size(); ++k) {
+    config.add_reference_point(settings.reference_point[k]);
+  }
+  // Absent means the paper's set, so the paper's resolved configs (and the
+  // runs stored with them) stay as they were.
+  if (settings.objective_set != problem::ObjectiveSet::kPaper) {
+    config.set_objective_set(problem::ObjectiveSetName(settings.objective_set));
+  }
   return config;
 }
 

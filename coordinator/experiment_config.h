@@ -12,6 +12,7 @@
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
 #include "proto/experiment.pb.h"
+#include "common/problem/objective_set.h"
 #include "common/problem/problem_spec.h"
 #include "nlohmann/json.hpp"
 
@@ -39,7 +40,9 @@ struct ExperimentSettings {
   problem::ProblemSpec problem;
   double lower_bound = 0;
   double upper_bound = 0;
-  Eigen::Vector3d reference_point = Eigen::Vector3d::Zero();
+  // What the MOEA optimises; the reference point has one value per objective.
+  problem::ObjectiveSet objective_set = problem::ObjectiveSet::kPaper;
+  Eigen::VectorXd reference_point = Eigen::VectorXd::Zero(problem::kObjectiveCount);
 };
 
 // JSON text -> config. InvalidArgument for malformed JSON, an unknown field

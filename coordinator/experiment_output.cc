@@ -12,12 +12,16 @@
 #include "common/policy/encoding.h"
 #include "common/policy/layout.h"
 #include "common/policy/policy_file.h"
-#include "common/problem/objectives.h"
+#include "common/problem/objective_set.h"
 
 namespace neuroaction::coordinator {
 namespace {
 
-nlohmann::ordered_json Vector(const Eigen::Vector3d& values) { return {values[0], values[1], values[2]}; }
+nlohmann::ordered_json Vector(const Eigen::VectorXd& values) {
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (Eigen::Index k = 0; k < values.size(); ++k) list.push_back(values[k]);
+  return list;
+}
 
 std::string GenerationsCsv(const ExperimentResult& result) {
   std::string csv = "generation,evaluations,hv,front_size,seconds,episode_seeds\n";
@@ -29,16 +33,18 @@ std::string GenerationsCsv(const ExperimentResult& result) {
   return csv;
 }
 
-std::string FrontCsv(const ExperimentResult& result) {
+std::string FrontCsv(const ExperimentSettings& settings, const ExperimentResult& result) {
   std::string csv = "id";
   for (const char* set : {"train", "test"}) {
-    for (std::string_view name : problem::kObjectiveNames) absl::StrAppend(&csv, ",", set, "_", std::string(name));
+    for (const std::string& name : problem::ColumnNamesOf(settings.objective_set)) {
+      absl::StrAppend(&csv, ",", set, "_", name);
+    }
   }
   csv += "\n";
   for (const FrontPolicy& member : result.front) {
     absl::StrAppend(&csv, member.id);
-    for (const Eigen::Vector3d* values : {&member.train_objectives, &member.test_objectives}) {
-      for (int k = 0; k < problem::kObjectiveCount; ++k) absl::StrAppend(&csv, ",", metrics::FormatNumber((*values)[k]));
+    for (const Eigen::VectorXd* values : {&member.train_objectives, &member.test_objectives}) {
+      for (Eigen::Index k = 0; k < values->size(); ++k) absl::StrAppend(&csv, ",", metrics::FormatNumber((*values)[k]));
     }
     csv += "\n";
   }
@@ -50,7 +56,7 @@ std::string FrontCsv(const ExperimentResult& result) {
 nlohmann::ordered_json SummaryJson(const ExperimentSettings& settings, const ExperimentResult& result,
                                    const nlohmann::ordered_json& baseline) {
   nlohmann::ordered_json names = nlohmann::ordered_json::array();
-  for (std::string_view name : problem::kObjectiveNames) names.push_back(std::string(name));
+  for (const std::string& name : problem::ColumnNamesOf(settings.objective_set)) names.push_back(name);
   nlohmann::ordered_json front_train = nlohmann::ordered_json::array();
   nlohmann::ordered_json front_test = nlohmann::ordered_json::array();
   for (const FrontPolicy& member : result.front) {
@@ -74,6 +80,12 @@ nlohmann::ordered_json SummaryJson(const ExperimentSettings& settings, const Exp
       {"wall_seconds", result.wall_seconds},
       {"config", nlohmann::ordered_json(ConfigToJson(ResolvedConfig(settings)))},
   };
+  if (settings.objective_set != problem::ObjectiveSet::kPaper) {
+    // Which of objective_names the MOEA minimised and which it held as hard
+    // constraints (reference_point and the HVs are over the former).
+    summary["objective_set"] = problem::ObjectiveSetName(settings.objective_set);
+    summary["constraint_names"] = problem::ConstraintNamesOf(settings.objective_set);
+  }
   if (!baseline.is_null()) summary["baseline"] = baseline;
   return summary;
 }
@@ -104,7 +116,7 @@ absl::Status WriteExperimentOutput(const ExperimentSettings& settings, const Exp
   if (!layout.ok()) return layout.status();
   if (absl::Status s = io::WriteFile((root / "layout.json").string(), layout->ToJson() + "\n"); !s.ok()) return s;
   if (absl::Status s = io::WriteFile((root / "generations.csv").string(), GenerationsCsv(result)); !s.ok()) return s;
-  if (absl::Status s = io::WriteFile((root / "front.csv").string(), FrontCsv(result)); !s.ok()) return s;
+  if (absl::Status s = io::WriteFile((root / "front.csv").string(), FrontCsv(settings, result)); !s.ok()) return s;
   // summary.json last: its presence means the directory is complete.
   return io::WriteFile((root / "summary.json").string(), SummaryJson(settings, result, baseline).dump(2) + "\n");
 }

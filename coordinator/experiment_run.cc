@@ -3,6 +3,7 @@
 #include <chrono>
 #include <utility>
 
+#include "common/problem/objective_set.h"
 #include "common/problem/seed_derivation.h"
 #include "coordinator/front.h"
 #include "spdlog/spdlog.h"
@@ -13,22 +14,39 @@ absl::Status ScoreFront(const ExperimentSettings& settings, const Front& front, 
                         ExperimentResult& result) {
   result.test_seeds = problem::TestSeeds(settings.seed, settings.test_seeds);
   spdlog::info("re-evaluating {} front policies on {} test seeds", front.rows.size(), result.test_seeds.size());
-  absl::StatusOr<problem::BatchEvaluation> test = evaluator.Evaluate(front.decisions, result.test_seeds, {});
+  problem::BatchOptions options;
+  options.include_episodes = problem::NeedsEpisodes(settings.objective_set);
+  absl::StatusOr<problem::BatchEvaluation> test = evaluator.Evaluate(front.decisions, result.test_seeds, options);
   if (!test.ok()) return test.status();
+  absl::StatusOr<problem::SetEvaluation> test_set = problem::ApplyObjectiveSet(settings.objective_set, *test);
+  if (!test_set.ok()) return test_set.status();
+  const bool constrained = !problem::ConstraintNamesOf(settings.objective_set).empty();
+  Front train = front;
+  if (constrained && train.violations.size() != train.objectives.rows()) {
+    train.violations = Eigen::VectorXd::Zero(train.objectives.rows());
+  }
 
   for (Eigen::Index i = 0; i < front.decisions.rows(); ++i) {
     FrontPolicy member;
     member.id = static_cast<int>(i);
     member.decision = front.decisions.row(i).transpose();
     member.train_objectives = front.objectives.row(i).transpose();
-    member.test_objectives = test->objectives.row(i).transpose();
+    if (constrained) {
+      member.train_objectives.conservativeResize(member.train_objectives.size() + 1);
+      member.train_objectives[member.train_objectives.size() - 1] = train.violations[i];
+    }
+    member.test_objectives = test_set->columns.row(i).transpose();
     result.front.push_back(std::move(member));
   }
-  absl::StatusOr<double> hv_train = FrontHypervolume(front.objectives, settings.reference_point);
+  if (!constrained) train.violations.resize(0);
+  absl::StatusOr<double> hv_train = FeasibleFrontHypervolume(train, settings.reference_point);
   if (!hv_train.ok()) return hv_train.status();
   // Some test vectors may dominate others; hypervolume ignores dominated points,
   // so this is the HV of their non-dominated subset.
-  absl::StatusOr<double> hv_test = FrontHypervolume(test->objectives, settings.reference_point);
+  Front tested;
+  tested.objectives = test_set->objectives;
+  tested.violations = test_set->violations;
+  absl::StatusOr<double> hv_test = FeasibleFrontHypervolume(tested, settings.reference_point);
   if (!hv_test.ok()) return hv_test.status();
   result.hv_train = *hv_train;
   result.hv_test = *hv_test;

@@ -20,8 +20,9 @@ namespace neuroaction::coordinator {
 struct FrontPolicy {
   int id = 0;  // position in the front, 0-based; names policies/<id>.safetensors
   Eigen::VectorXd decision;
-  Eigen::Vector3d train_objectives;  // as the algorithm holds them (training seeds)
-  Eigen::Vector3d test_objectives;   // mean over the test seeds
+  // The objective set's columns (ColumnNamesOf: objectives, then constraints).
+  Eigen::VectorXd train_objectives;  // as the algorithm holds them (training seeds)
+  Eigen::VectorXd test_objectives;   // mean over the test seeds
 };
 
 struct ExperimentResult {
@@ -31,8 +32,10 @@ struct ExperimentResult {
   // for a MOEA; the sample cost that equal-cost comparisons hold fixed.
   int64_t training_episodes = 0;
   int64_t generations = 0;
-  double hv_train = 0;  // HV of the front's training objectives
-  double hv_test = 0;   // HV of the same policies' test objectives
+  // HV of the front's training objectives and of the same policies' test
+  // objectives; under a constraint, of the members feasible on that set.
+  double hv_train = 0;
+  double hv_test = 0;
   std::vector<FrontPolicy> front;
   std::vector<GenerationRecord> history;
   std::vector<uint64_t> test_seeds;

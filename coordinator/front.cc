@@ -5,11 +5,25 @@
 #include "absl/strings/str_cat.h"
 #include "common/metrics/hypervolume.h"
 #include "common/metrics/pareto.h"
+#include "common/moea/constrained_sort.h"
 
 namespace neuroaction::coordinator {
 
-absl::StatusOr<Front> ExtractFront(const Eigen::MatrixXd& decisions, const Eigen::MatrixXd& objectives) {
-  absl::StatusOr<std::vector<int>> non_dominated = metrics::NonDominatedIndices(objectives);
+absl::StatusOr<Front> ExtractFront(const Eigen::MatrixXd& decisions, const Eigen::MatrixXd& objectives,
+                                   const Eigen::VectorXd& violations) {
+  const bool constrained = violations.size() > 0 && (violations.array() > 0).any();
+  if (violations.size() > 0 && violations.size() != objectives.rows()) {
+    return absl::InvalidArgumentError(absl::StrCat("front: ", violations.size(), " violations for ",
+                                                   objectives.rows(), " members"));
+  }
+  absl::StatusOr<std::vector<int>> non_dominated;
+  if (constrained) {
+    absl::StatusOr<std::vector<std::vector<int>>> fronts = moea::ConstrainedNonDominatedSort(objectives, violations);
+    if (!fronts.ok()) return fronts.status();
+    non_dominated = fronts->empty() ? std::vector<int>{} : fronts->front();
+  } else {
+    non_dominated = metrics::NonDominatedIndices(objectives);
+  }
   if (!non_dominated.ok()) return non_dominated.status();
   std::vector<int> rows;
   for (int row : *non_dominated) {
@@ -31,7 +45,24 @@ absl::StatusOr<Front> ExtractFront(const Eigen::MatrixXd& decisions, const Eigen
     front.decisions.row(static_cast<Eigen::Index>(i)) = decisions.row(rows[i]);
     front.objectives.row(static_cast<Eigen::Index>(i)) = objectives.row(rows[i]);
   }
+  if (violations.size() > 0) {
+    front.violations.resize(static_cast<Eigen::Index>(rows.size()));
+    for (size_t i = 0; i < rows.size(); ++i) front.violations[static_cast<Eigen::Index>(i)] = violations[rows[i]];
+  }
   return front;
+}
+
+absl::StatusOr<double> FeasibleFrontHypervolume(const Front& front, const Eigen::VectorXd& reference) {
+  if (front.violations.size() == 0 || (front.violations.array() == 0).all()) {
+    return FrontHypervolume(front.objectives, reference);
+  }
+  std::vector<Eigen::Index> feasible;
+  for (Eigen::Index i = 0; i < front.violations.size(); ++i) {
+    if (front.violations[i] == 0) feasible.push_back(i);
+  }
+  Eigen::MatrixXd points(static_cast<Eigen::Index>(feasible.size()), front.objectives.cols());
+  for (size_t i = 0; i < feasible.size(); ++i) points.row(static_cast<Eigen::Index>(i)) = front.objectives.row(feasible[i]);
+  return FrontHypervolume(points, reference);
 }
 
 absl::StatusOr<double> FrontHypervolume(const Eigen::MatrixXd& points, const Eigen::VectorXd& reference) {

@@ -8,6 +8,7 @@
 #include "common/moea/algorithm_registry.h"
 #include "common/policy/bounds.h"
 #include "common/policy/initialization.h"
+#include "common/problem/objective_set.h"
 #include "common/problem/objectives.h"
 #include "common/problem/problem_spec.h"
 #include "common/problem/seed_derivation.h"
@@ -23,7 +24,8 @@ absl::StatusOr<std::unique_ptr<moea::Algorithm>> MakeLoopAlgorithm(const Experim
   if (entry == nullptr) {
     return absl::InvalidArgumentError(absl::StrCat("algorithm '", settings.algorithm, "' is not in the registry"));
   }
-  absl::StatusOr<int> population = moea::PopulationFor(*entry, settings.population, problem::kObjectiveCount);
+  absl::StatusOr<int> population =
+      moea::PopulationFor(*entry, settings.population, static_cast<int>(settings.reference_point.size()));
   if (!population.ok()) return population.status();
   if (*population < 1 || *population > settings.evaluations) {
     return absl::InternalError(absl::StrCat("algorithm ", settings.algorithm, " uses a population of ", *population,
@@ -122,7 +124,8 @@ absl::StatusOr<GenerationRecord> GenerationLoop::RunGeneration() {
   absl::StatusOr<moea::DecisionMatrix> batch = algorithm_->Ask();
   if (!batch.ok()) return batch.status();
   problem::BatchOptions options;
-  options.include_episodes = std::any_of(observers_.begin(), observers_.end(),
+  options.include_episodes = problem::NeedsEpisodes(settings_.objective_set) ||
+                             std::any_of(observers_.begin(), observers_.end(),
                                          [](const RunObserver* observer) { return observer->wants_episodes(); });
   absl::StatusOr<problem::BatchEvaluation> evaluated = evaluator_.Evaluate(*batch, record.episode_seeds, options);
   if (!evaluated.ok()) {
@@ -130,13 +133,16 @@ absl::StatusOr<GenerationRecord> GenerationLoop::RunGeneration() {
                                                                 evaluated.status().message()));
   }
   const int64_t first_candidate = algorithm_->EvaluationCount();
+  absl::StatusOr<problem::SetEvaluation> in_set = problem::ApplyObjectiveSet(settings_.objective_set, *evaluated);
+  if (!in_set.ok()) return in_set.status();
   moea::Evaluations told;
-  told.objectives = evaluated->objectives;
+  told.objectives = std::move(in_set->objectives);
+  told.constraint_violation = std::move(in_set->violations);
   if (absl::Status s = algorithm_->Tell(*batch, told); !s.ok()) return s;
 
   absl::StatusOr<Front> front = CurrentFront();
   if (!front.ok()) return front.status();
-  absl::StatusOr<double> hypervolume = FrontHypervolume(front->objectives, settings_.reference_point);
+  absl::StatusOr<double> hypervolume = FeasibleFrontHypervolume(*front, settings_.reference_point);
   if (!hypervolume.ok()) return hypervolume.status();
   record.evaluations = algorithm_->EvaluationCount();
   record.hypervolume = *hypervolume;
@@ -169,7 +175,8 @@ absl::Status GenerationLoop::Report(const GenerationRecord& record, const moea::
 
 absl::StatusOr<Front> GenerationLoop::CurrentFront() const {
   if (history_.empty() && algorithm_->PopulationObjectives().rows() == 0) return Front{};
-  return ExtractFront(algorithm_->PopulationDecisions(), algorithm_->PopulationObjectives());
+  return ExtractFront(algorithm_->PopulationDecisions(), algorithm_->PopulationObjectives(),
+                      algorithm_->PopulationViolations());
 }
 
 }  // namespace neuroaction::coordinator

@@ -25,7 +25,7 @@ nlohmann::ordered_json Rows(const Eigen::MatrixXd& matrix) {
 }
 
 absl::StatusOr<GenerationRecord> Record(int64_t generation, int64_t episodes, int episodes_per_evaluation,
-                                        const Eigen::MatrixXd& objectives, const Eigen::Vector3d& reference,
+                                        const Eigen::MatrixXd& objectives, const Eigen::VectorXd& reference,
                                         double seconds, std::vector<uint64_t> seeds) {
   GenerationRecord record;
   record.generation = generation;
@@ -47,6 +47,12 @@ absl::StatusOr<ExperimentSettings> MorlPgRunSettings(const ExperimentSettings& c
                                                      const baseline::MorlPgSettings& morl_pg,
                                                      const MorlPgNetwork& network) {
   if (absl::Status s = baseline::ValidateMorlPgSettings(morl_pg); !s.ok()) return s;
+  if (comparison.objective_set != problem::ObjectiveSet::kPaper) {
+    // Its scalarisation weighs the paper's three reward components.
+    return absl::InvalidArgumentError(absl::StrCat("MORL-PG: objective_set \"",
+                                                   problem::ObjectiveSetName(comparison.objective_set),
+                                                   "\", expected \"paper\" (the baseline scalarises its three objectives)"));
+  }
   ExperimentSettings settings = comparison;
   settings.algorithm = baseline::kMorlPgName;
   settings.algorithm_parameters.Clear();

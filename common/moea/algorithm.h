@@ -74,6 +74,8 @@ class Algorithm {
   // Current population (decisions and objectives), for reporting.
   virtual const DecisionMatrix& PopulationDecisions() const = 0;
   virtual const ObjectiveMatrix& PopulationObjectives() const = 0;
+  // One value per member, 0 = feasible; zeros when no violations were given.
+  virtual const Eigen::VectorXd& PopulationViolations() const = 0;
 
   // Number of candidates each Ask returns once initialised (may differ from the
   // requested population when it is tied to reference vectors).

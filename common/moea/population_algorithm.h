@@ -27,7 +27,7 @@ class PopulationAlgorithm : public Algorithm {
   const DecisionMatrix& PopulationDecisions() const final { return decisions_; }
   const ObjectiveMatrix& PopulationObjectives() const final { return objectives_; }
   // Zeros when no constraint violations were ever given.
-  const Eigen::VectorXd& PopulationViolations() const { return violations_; }
+  const Eigen::VectorXd& PopulationViolations() const final { return violations_; }
 
   int64_t Generation() const final { return generation_; }
   int64_t EvaluationCount() const final { return evaluations_; }

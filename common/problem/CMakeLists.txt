@@ -5,6 +5,7 @@
 add_library(neuroaction_problem
   seed_derivation.cc
   objectives.cc
+  objective_set.cc
   problem_spec.cc
 )
 neuroaction_strict(neuroaction_problem)

@@ -20,6 +20,9 @@ struct EpisodeOutcome {
   double on_road = 0;
   // Undiscounted return of highway-env's scalar reward (for comparisons).
   double reward = 0;
+  // Policy steps after which the ego's target lane differs from before the
+  // step (a lane change begun; a LANE_LEFT in the leftmost lane is none).
+  int lane_changes = 0;
   bool crashed = false;    // ended by a collision
   bool truncated = false;  // ended by the time limit
 

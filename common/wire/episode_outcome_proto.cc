@@ -16,6 +16,7 @@ void EpisodeOutcomeToProto(const problem::EpisodeOutcome& outcome, v1::EpisodeOu
   message->set_reward(outcome.reward);
   message->set_crashed(outcome.crashed);
   message->set_truncated(outcome.truncated);
+  message->set_lane_changes(outcome.lane_changes);
 }
 
 absl::StatusOr<problem::EpisodeOutcome> EpisodeOutcomeFromProto(const v1::EpisodeOutcome& message) {
@@ -38,6 +39,10 @@ absl::StatusOr<problem::EpisodeOutcome> EpisodeOutcomeFromProto(const v1::Episod
   if (message.crashed() && message.truncated()) {
     return absl::InvalidArgumentError(absl::StrCat(episode, ": both crashed and truncated, expected at most one"));
   }
+  if (message.lane_changes() < 0 || message.lane_changes() > message.steps()) {
+    return absl::InvalidArgumentError(absl::StrCat(episode, ": lane_changes = ", message.lane_changes(),
+                                                   ", expected 0 to steps (", message.steps(), ")"));
+  }
   problem::EpisodeOutcome outcome;
   outcome.seed = message.seed();
   outcome.steps = message.steps();
@@ -48,6 +53,7 @@ absl::StatusOr<problem::EpisodeOutcome> EpisodeOutcomeFromProto(const v1::Episod
   outcome.reward = message.reward();
   outcome.crashed = message.crashed();
   outcome.truncated = message.truncated();
+  outcome.lane_changes = message.lane_changes();
   return outcome;
 }
 

@@ -1,5 +1,6 @@
 #include "coordinator/report/front_selection.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -10,19 +11,23 @@
 #include "common/metrics/knee_point.h"
 #include "common/metrics/number_format.h"
 #include "common/metrics/pareto.h"
-#include "common/problem/objectives.h"
+#include "common/problem/objective_set.h"
 
 namespace neuroaction::coordinator::report {
 namespace {
 
-// Debian's abseil has its own string_view, so names are passed as std::string.
-std::string ObjectiveName(int k) { return std::string(problem::kObjectiveNames[static_cast<size_t>(k)]); }
-
-std::string ObjectiveList() {
-  std::vector<std::string> names;
-  for (std::string_view name : problem::kObjectiveNames) names.emplace_back(name);
-  return absl::StrJoin(names, ", ");
+// Every column a front of any objective set can have, in column order (the
+// lane-changes set's fourth column after the paper's three).
+const std::vector<std::string>& ColumnNames() {
+  static const std::vector<std::string> names = problem::ColumnNamesOf(problem::ObjectiveSet::kLaneChanges);
+  return names;
 }
+
+std::string ObjectiveName(int k) { return ColumnNames()[static_cast<size_t>(k)]; }
+
+std::string ObjectiveList() { return absl::StrJoin(ColumnNames(), ", "); }
+
+int ColumnCount() { return static_cast<int>(ColumnNames().size()); }
 
 // "name=value,..." -> (objective, value) pairs; each objective at most once.
 absl::StatusOr<std::vector<std::pair<int, double>>> ParseAssignments(const std::string& text, const char* flag) {
@@ -30,7 +35,7 @@ absl::StatusOr<std::vector<std::pair<int, double>>> ParseAssignments(const std::
   for (absl::string_view item : absl::StrSplit(text, ',')) {
     const std::vector<absl::string_view> parts = absl::StrSplit(item, absl::MaxSplits('=', 1));
     int objective = -1;
-    for (int k = 0; k < problem::kObjectiveCount; ++k) {
+    for (int k = 0; k < ColumnCount(); ++k) {
       if (std::string(parts[0]) == ObjectiveName(k)) objective = k;
     }
     if (parts.size() != 2 || objective < 0) {
@@ -54,10 +59,10 @@ absl::StatusOr<std::vector<std::pair<int, double>>> ParseAssignments(const std::
 
 }  // namespace
 
-absl::StatusOr<Eigen::Vector3d> ParsePreference(const std::string& text) {
+absl::StatusOr<Eigen::VectorXd> ParsePreference(const std::string& text) {
   absl::StatusOr<std::vector<std::pair<int, double>>> items = ParseAssignments(text, "prefer");
   if (!items.ok()) return items.status();
-  Eigen::Vector3d weights = Eigen::Vector3d::Zero();
+  Eigen::VectorXd weights = Eigen::VectorXd::Zero(ColumnCount());
   for (const auto& [objective, weight] : *items) {
     if (weight < 0) {
       return absl::InvalidArgumentError(absl::StrCat("--prefer: the weight of ", ObjectiveName(objective),
@@ -79,9 +84,9 @@ std::string DescribeRule(const SelectionRule& rule) {
     text = "knee";
   } else {
     std::vector<std::string> items;
-    for (int k = 0; k < problem::kObjectiveCount; ++k) {
+    for (Eigen::Index k = 0; k < rule.weights.size(); ++k) {
       if (rule.weights[k] > 0) {
-        items.push_back(absl::StrCat(ObjectiveName(k), "=",
+        items.push_back(absl::StrCat(ObjectiveName(static_cast<int>(k)), "=",
                                      metrics::FormatNumber(rule.weights[k])));
       }
     }
@@ -99,6 +104,19 @@ std::string DescribeRule(const SelectionRule& rule) {
 
 absl::StatusOr<int> SelectPolicy(const Eigen::MatrixXd& objectives, const SelectionRule& rule) {
   if (objectives.rows() == 0) return absl::InvalidArgumentError("the front is empty: no policy to select");
+  auto named = [&](int k) { return k < objectives.cols(); };
+  for (const auto& [k, bound] : rule.maxima) {
+    if (!named(k)) {
+      return absl::InvalidArgumentError(absl::StrCat("the front has no ", ObjectiveName(k), " column (", objectives.cols(),
+                                                     " columns)"));
+    }
+  }
+  for (Eigen::Index k = objectives.cols(); k < rule.weights.size(); ++k) {
+    if (rule.weights[k] > 0) {
+      return absl::InvalidArgumentError(absl::StrCat("the front has no ", ObjectiveName(static_cast<int>(k)),
+                                                     " column (", objectives.cols(), " columns)"));
+    }
+  }
   std::vector<int> feasible;
   for (int i = 0; i < objectives.rows(); ++i) {
     bool ok = true;
@@ -136,7 +154,7 @@ absl::StatusOr<int> SelectPolicy(const Eigen::MatrixXd& objectives, const Select
   double best_score = std::numeric_limits<double>::infinity();
   for (Eigen::Index i = 0; i < candidates.rows(); ++i) {
     double score = 0;
-    for (int k = 0; k < problem::kObjectiveCount; ++k) {
+    for (Eigen::Index k = 0; k < std::min<Eigen::Index>(rule.weights.size(), candidates.cols()); ++k) {
       const double range = high[k] - low[k];
       if (rule.weights[k] > 0 && range > 0) score += rule.weights[k] * ((candidates(i, k) - low[k]) / range);
     }

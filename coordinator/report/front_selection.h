@@ -1,6 +1,6 @@
 // Choosing one policy from a front without retraining (`neuroaction
-// select`). Objectives are minimised (kObjectiveNames: speed, right_lane,
-// collision). A choice is made on one objective set (train or test) of a
+// select`). Objectives are minimised (columns speed, right_lane, collision,
+// and lane_changes for the lane-changes objective set). A choice is made on one objective set (train or test) of a
 // front:
 //  1. `maxima` keeps the members whose objective k is <= its bound
 //     ("collision=0": no crash in any episode of that set);
@@ -28,14 +28,16 @@ namespace neuroaction::coordinator::report {
 struct SelectionRule {
   enum class Kind { kKnee, kPrefer };
   Kind kind = Kind::kKnee;
-  Eigen::Vector3d weights = Eigen::Vector3d::Zero();  // kPrefer
+  // kPrefer: one weight per column (speed, right_lane, collision,
+  // lane_changes); missing trailing weights are 0.
+  Eigen::VectorXd weights;
   std::vector<std::pair<int, double>> maxima;          // (objective, bound)
 };
 
 // "speed=0.7,right_lane=0.3" -> weights; InvalidArgument naming the bad item
 // (unknown objective, a negative or non-finite weight, all weights zero, an
 // objective twice).
-absl::StatusOr<Eigen::Vector3d> ParsePreference(const std::string& text);
+absl::StatusOr<Eigen::VectorXd> ParsePreference(const std::string& text);
 // "collision=0,speed=-20" -> bounds; InvalidArgument naming the bad item.
 absl::StatusOr<std::vector<std::pair<int, double>>> ParseMaxima(const std::string& text);
 

@@ -25,17 +25,17 @@ absl::Status FieldError(const std::string& path, const std::string& field, const
 }
 
 absl::StatusOr<Eigen::MatrixXd> ReadFront(const nlohmann::json& summary, const std::string& path,
-                                          const std::string& field) {
+                                          const std::string& field, int columns) {
   const auto it = summary.find(field);
   if (it == summary.end() || !it->is_array()) return FieldError(path, field, "is missing or not a list");
-  Eigen::MatrixXd front(static_cast<Eigen::Index>(it->size()), problem::kObjectiveCount);
+  Eigen::MatrixXd front(static_cast<Eigen::Index>(it->size()), columns);
   for (size_t i = 0; i < it->size(); ++i) {
     const nlohmann::json& row = (*it)[i];
-    if (!row.is_array() || row.size() != static_cast<size_t>(problem::kObjectiveCount)) {
+    if (!row.is_array() || row.size() != static_cast<size_t>(columns)) {
       return FieldError(path, absl::StrCat(field, "[", i, "]"),
-                        absl::StrCat("is not a list of ", problem::kObjectiveCount, " numbers"));
+                        absl::StrCat("is not a list of ", columns, " numbers (one per objective_names entry)"));
     }
-    for (int k = 0; k < problem::kObjectiveCount; ++k) {
+    for (int k = 0; k < columns; ++k) {
       if (!row[static_cast<size_t>(k)].is_number()) {
         return FieldError(path, absl::StrCat(field, "[", i, "][", k, "]"), "is not a number");
       }
@@ -90,9 +90,22 @@ absl::StatusOr<StoredRun> LoadRun(const std::string& directory) {
   run.training_episodes = *episodes;
   run.hv_train = *hv_train;
   run.hv_test = *hv_test;
-  absl::StatusOr<Eigen::MatrixXd> train = ReadFront(summary, path, "front_train");
+  // Runs written before objective sets existed have the paper's three.
+  run.objective_names.assign(problem::kObjectiveNames.begin(), problem::kObjectiveNames.end());
+  if (const auto names = summary.find("objective_names"); names != summary.end()) {
+    if (!names->is_array() || names->empty() || names->size() > 16) {
+      return FieldError(path, "objective_names", "is not a list of 1 to 16 names");
+    }
+    run.objective_names.clear();
+    for (const nlohmann::json& name : *names) {
+      if (!name.is_string()) return FieldError(path, "objective_names", "holds a value that is not a string");
+      run.objective_names.push_back(name.get<std::string>());
+    }
+  }
+  const int columns = static_cast<int>(run.objective_names.size());
+  absl::StatusOr<Eigen::MatrixXd> train = ReadFront(summary, path, "front_train", columns);
   if (!train.ok()) return train.status();
-  absl::StatusOr<Eigen::MatrixXd> test = ReadFront(summary, path, "front_test");
+  absl::StatusOr<Eigen::MatrixXd> test = ReadFront(summary, path, "front_test", columns);
   if (!test.ok()) return test.status();
   if (train->rows() != test->rows()) {
     return absl::InvalidArgumentError(absl::StrCat(path, ": front_train has ", train->rows(),
@@ -101,12 +114,15 @@ absl::StatusOr<StoredRun> LoadRun(const std::string& directory) {
   run.front_train = *std::move(train);
   run.front_test = *std::move(test);
   const auto reference = summary.find("reference_point");
-  if (reference == summary.end() || !reference->is_array() || reference->size() != 3) {
-    return FieldError(path, "reference_point", "is missing or not a list of 3 numbers");
+  if (reference == summary.end() || !reference->is_array() || reference->empty() ||
+      reference->size() > static_cast<size_t>(columns)) {
+    return FieldError(path, "reference_point",
+                      absl::StrCat("is missing or not a list of 1 to ", columns, " numbers (the minimised objectives)"));
   }
-  for (int k = 0; k < 3; ++k) {
+  run.reference_point.resize(static_cast<Eigen::Index>(reference->size()));
+  for (int k = 0; k < static_cast<int>(reference->size()); ++k) {
     if (!(*reference)[static_cast<size_t>(k)].is_number()) {
-      return FieldError(path, "reference_point", "is not a list of 3 numbers");
+      return FieldError(path, "reference_point", "is not a list of numbers");
     }
     run.reference_point[k] = (*reference)[static_cast<size_t>(k)].get<double>();
   }

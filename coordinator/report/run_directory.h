@@ -27,10 +27,15 @@ struct StoredRun {
   uint64_t seed = 0;
   int64_t evaluations = 0;
   int64_t training_episodes = 0;
-  Eigen::Vector3d reference_point = Eigen::Vector3d::Zero();
+  // Names of the front's columns (summary.json objective_names: speed,
+  // right_lane, collision, then lane_changes for the lane-changes set).
+  std::vector<std::string> objective_names;
+  // One value per minimised objective (the first reference_point.size()
+  // columns; a constrained set's constraint columns come after them).
+  Eigen::VectorXd reference_point;
   double hv_train = 0;
   double hv_test = 0;
-  // Row i: policy i (policies/<i>.safetensors), objectives kObjectiveNames.
+  // Row i: policy i (policies/<i>.safetensors), columns objective_names.
   Eigen::MatrixXd front_train;
   Eigen::MatrixXd front_test;
   nlohmann::json config;  // summary.json "config", the resolved experiment config

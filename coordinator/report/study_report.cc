@@ -5,6 +5,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "absl/strings/str_join.h"
 #include "common/io/file.h"
 #include "coordinator/report/front_selection.h"
 #include "coordinator/report/paper_results.h"
@@ -20,7 +21,9 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string Vector(const Eigen::MatrixXd& front, int id) {
-  return absl::StrFormat("(%.3f, %.3f, %.3f)", front(id, 0), front(id, 1), front(id, 2));
+  std::vector<std::string> values;
+  for (Eigen::Index k = 0; k < front.cols(); ++k) values.push_back(absl::StrFormat("%.3f", front(id, k)));
+  return absl::StrCat("(", absl::StrJoin(values, ", "), ")");
 }
 
 // The frame strips of the best NSGA-II run's knee, fastest and right-lane policies.
@@ -56,8 +59,8 @@ absl::StatusOr<std::vector<Figure>> RenderChosenPolicies(const Study& study, con
     SelectionRule rule;
   };
   SelectionRule knee;
-  SelectionRule fastest{SelectionRule::Kind::kPrefer, Eigen::Vector3d(1, 0, 0), {}};
-  SelectionRule right_lane{SelectionRule::Kind::kPrefer, Eigen::Vector3d(0, 1, 0), {}};
+  SelectionRule fastest{SelectionRule::Kind::kPrefer, Eigen::Vector2d(1, 0), {}};
+  SelectionRule right_lane{SelectionRule::Kind::kPrefer, Eigen::Vector2d(0, 1), {}};
   const std::vector<Choice> choices = {{"policy_knee.png", "The knee policy (paper Figs. 4-5)", knee},
                                        {"policy_fastest.png", "The fastest policy", fastest},
                                        {"policy_right_lane.png", "The most right-lane-loyal policy", right_lane}};
@@ -79,7 +82,7 @@ absl::StatusOr<std::vector<Figure>> RenderChosenPolicies(const Study& study, con
         choice.file, choice.title,
         absl::StrCat("Policy ", *id, " (", DescribeRule(choice.rule), " on test objectives) of the best ", which,
                      " run, ", fs::relative(run.directory, study.directory).string(), ", driving its first test seed ",
-                     seed, ". Objectives (speed, right_lane, collision; minimised) on the test seeds ",
+                     seed, ". Objectives (", absl::StrJoin(run.objective_names, ", "), "; minimised) on the test seeds ",
                      Vector(run.front_test, *id), ", on the training seeds ", Vector(run.front_train, *id),
                      ". Every 5th step is shown.")});
   }

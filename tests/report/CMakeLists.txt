@@ -6,3 +6,6 @@ neuroaction_test(report_cli_test SOURCES report_cli_test.cc
 if(TARGET neuroaction AND TARGET neuroaction-coordinator)
   add_dependencies(report_cli_test neuroaction neuroaction-coordinator)
 endif()
+# Every objective set through a short run, the stored run, select and the report.
+neuroaction_test(report_objective_sets_test SOURCES objective_sets_test.cc
+  LIBS neuroaction_report neuroaction_coordinator neuroaction_problem_local neuroaction_io neuroaction_metrics)

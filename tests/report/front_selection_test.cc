@@ -60,9 +60,9 @@ TEST(SelectPolicyTest, KneeIsTheCompromiseAndNeverADominatedMember) {
 }
 
 TEST(ParseSelectionTest, PreferenceAndMaximaSyntax) {
-  EXPECT_EQ(*ParsePreference("speed=0.7,right_lane=0.3"), Eigen::Vector3d(0.7, 0.3, 0));
+  EXPECT_EQ(*ParsePreference("speed=0.7,right_lane=0.3"), Eigen::Vector4d(0.7, 0.3, 0, 0));
   EXPECT_EQ(ParsePreference("speed=0.7,lane=0.3").status().message(),
-            "--prefer: 'lane=0.3' is not OBJECTIVE=NUMBER with OBJECTIVE one of speed, right_lane, collision");
+            "--prefer: 'lane=0.3' is not OBJECTIVE=NUMBER with OBJECTIVE one of speed, right_lane, collision, lane_changes");
   EXPECT_EQ(ParsePreference("speed=-1").status().message(), "--prefer: the weight of speed is -1, expected >= 0");
   EXPECT_EQ(ParsePreference("speed=0").status().message(), "--prefer: every weight is 0, expected one above 0");
   EXPECT_EQ(ParsePreference("speed=1,speed=2").status().message(), "--prefer: speed is given twice");

@@ -31,7 +31,9 @@ int UsageError(const std::string& message) {
 }
 
 nlohmann::ordered_json Row(const Eigen::MatrixXd& front, int id) {
-  return {front(id, 0), front(id, 1), front(id, 2)};
+  nlohmann::ordered_json row = nlohmann::ordered_json::array();
+  for (Eigen::Index k = 0; k < front.cols(); ++k) row.push_back(front(id, k));
+  return row;
 }
 
 absl::StatusOr<report::ObjectiveSet> ObjectiveSetFromFlag() {
@@ -52,7 +54,7 @@ int RunSelectCommand(const std::vector<std::string>& args) {
   if (knee && !prefer.empty()) return UsageError("--knee and --prefer exclude each other");
   if (!knee && prefer.empty() && max.empty()) return UsageError("give --knee, --prefer or --max");
   if (!prefer.empty()) {
-    absl::StatusOr<Eigen::Vector3d> weights = report::ParsePreference(prefer);
+    absl::StatusOr<Eigen::VectorXd> weights = report::ParsePreference(prefer);
     if (!weights.ok()) return UsageError(std::string(weights.status().message()));
     rule.kind = report::SelectionRule::Kind::kPrefer;
     rule.weights = *weights;

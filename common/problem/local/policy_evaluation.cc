@@ -18,6 +18,7 @@ absl::StatusOr<EpisodeOutcome> DriveEpisode(highway::Env& env, uint64_t seed, co
   while (true) {
     absl::StatusOr<int> action = choose(observation);
     if (!action.ok()) return action.status();
+    const int target_lane = env.scene().vehicles.front().target_lane;
     const highway::StepResult& step = env.Step(*action);
     if (!env.error().empty()) {
       return absl::InternalError(absl::StrCat("highway env at step ", outcome.steps, " of seed ", seed, ": ",
@@ -29,6 +30,7 @@ absl::StatusOr<EpisodeOutcome> DriveEpisode(highway::Env& env, uint64_t seed, co
     outcome.collision += step.rewards.collision;
     outcome.on_road += step.rewards.on_road;
     outcome.reward += step.reward;
+    if (env.scene().vehicles.front().target_lane != target_lane) ++outcome.lane_changes;
     if (observe) observe(step);
     if (step.terminated || step.truncated) {
       outcome.crashed = step.crashed;
