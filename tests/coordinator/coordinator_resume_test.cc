@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -116,16 +117,21 @@ TEST_F(CoordinatorResumeTest, KilledMidRunAndResumedEndsWithTheFilesOfAnUninterr
   }
   ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << "the run ended before it could be killed; log:\n"
                                                                   << ReadText(dir_ / "killed.log");
-  committed = CommittedGeneration(store);
   ASSERT_GE(committed, 3);
-  ASSERT_LT(committed, kGenerations) << "killed after the last generation: nothing left to resume";
   ASSERT_FALSE(fs::exists(killed / "summary.json"));
 
   const neuroaction::testing::CommandResult resumed =
       RunBinary("neuroaction-coordinator", "--resume " + killed.string() + " --local-workers 2");
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
-  EXPECT_NE(resumed.err.find("resuming after generation " + std::to_string(committed) + " of 30"), std::string::npos)
+  // Where it continued, as the resumed coordinator read the store (no
+  // reader here: a read-only connection may not recover a killed writer's
+  // write-ahead log): at least where the kill was seen, before the end.
+  std::smatch resumed_at;
+  ASSERT_TRUE(std::regex_search(resumed.err, resumed_at, std::regex("resuming after generation ([0-9]+) of 30")))
       << resumed.err;
+  const int64_t continued_after = std::stoll(resumed_at[1].str());
+  EXPECT_GE(continued_after, committed);
+  EXPECT_LT(continued_after, kGenerations) << "killed after the last generation: nothing was resumed";
 
   const neuroaction::testing::CommandResult uninterrupted =
       RunBinary("neuroaction-coordinator", "--config " + config + " --out " + whole.string() + " --local-workers 1");
