@@ -37,3 +37,14 @@ if(benchmark_FOUND)
   target_include_directories(bench_wire PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(bench_wire PRIVATE neuroaction_wire neuroaction_problem_local benchmark::benchmark)
 endif()
+
+# Distributed evaluation against embedded, with worker processes on loopback
+# (docs/benchmarks.md, "Distributed evaluation").
+add_executable(bench_distributed bench_distributed.cc)
+neuroaction_strict(bench_distributed)
+target_link_libraries(bench_distributed PRIVATE neuroaction_coordinator neuroaction_coordinator_remote
+  neuroaction_problem_local neuroaction_wire neuroaction_policy absl::flags absl::flags_parse absl::strings
+  spdlog::spdlog)
+if(TARGET neuroaction-worker)
+  add_dependencies(bench_distributed neuroaction-worker)
+endif()
