@@ -71,6 +71,7 @@ std::string SchemaSql() {
       " collision REAL NOT NULL,"
       " on_road REAL NOT NULL,"
       " reward REAL NOT NULL,"
+      " lane_changes INTEGER NOT NULL,"
       " crashed INTEGER NOT NULL,"
       " truncated INTEGER NOT NULL,"
       " PRIMARY KEY (candidate, episode)) WITHOUT ROWID;");
@@ -344,7 +345,7 @@ absl::Status SqliteRunStore::InsertGeneration(const GenerationReport& report, co
   if (!evaluation.ok()) return evaluation.status();
   absl::StatusOr<SqliteStatement> episode = database_->Prepare(
       "INSERT INTO episodes (candidate, episode, seed, steps, high_speed, right_lane, collision, on_road, reward, "
-      "crashed, truncated) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
+      "lane_changes, crashed, truncated) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
       "recording an episode");
   if (!episode.ok()) return episode.status();
 
@@ -377,6 +378,7 @@ absl::Status SqliteRunStore::InsertGeneration(const GenerationReport& report, co
                                .Double(e.collision)
                                .Double(e.on_road)
                                .Double(e.reward)
+                               .Int(e.lane_changes)
                                .Int(e.crashed ? 1 : 0)
                                .Int(e.truncated ? 1 : 0)
                                .Run();

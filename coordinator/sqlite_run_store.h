@@ -29,7 +29,8 @@ struct RunStoreOptions {
 class SqliteRunStore final : public RunStore {
  public:
   // PRAGMA user_version of the schema this code writes and reads.
-  static constexpr int kSchemaVersion = 1;
+  // 2: episodes.lane_changes.
+  static constexpr int kSchemaVersion = 2;
   // PRAGMA application_id of every run store ("NArs").
   static constexpr int kApplicationId = 0x4e417273;
 

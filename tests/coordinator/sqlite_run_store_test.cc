@@ -86,6 +86,7 @@ Generation MakeGeneration(const ExperimentSettings& settings, int64_t g, std::ve
         e.collision = i == 1 ? 1.0 : 0.0;
         e.on_road = 39.0;
         e.reward = 17.0 / 9.0;
+        e.lane_changes = i + 2;
         e.crashed = i == 1;
         e.truncated = i != 1;
         row.push_back(e);
@@ -190,11 +191,11 @@ TEST_F(SqliteRunStoreTest, OpenRefusesWhatIsNotARunStoreOfThisVersion) {
   fs::remove(path_);
 
   ASSERT_NE(Create(), nullptr);
-  Execute("PRAGMA user_version = 2");
+  Execute("PRAGMA user_version = 3");
   const absl::Status newer = SqliteRunStore::Open(path_).status();
   EXPECT_EQ(newer.code(), absl::StatusCode::kFailedPrecondition);
   EXPECT_EQ(std::string(newer.message()),
-            absl::StrCat(path_, ": run store schema version 2, this coordinator reads version 1"));
+            absl::StrCat(path_, ": run store schema version 3, this coordinator reads version 2"));
 }
 
 TEST_F(SqliteRunStoreTest, StartRecordsThePopulationAndThePlannedGenerations) {
@@ -249,12 +250,12 @@ TEST_F(SqliteRunStoreTest, CommitGenerationRecordsEpisodesWhenAsked) {
   const Generation first = MakeGeneration(settings_, 1, {}, /*episodes=*/true);
   ASSERT_TRUE(store->CommitGeneration(first.Report()).ok());
   ASSERT_EQ(Count("episodes"), 6);  // 3 candidates x 2 episodes
-  EXPECT_EQ(Query("SELECT candidate, episode, seed, steps, collision, crashed, truncated FROM episodes "
+  EXPECT_EQ(Query("SELECT candidate, episode, seed, steps, collision, lane_changes, crashed, truncated FROM episodes "
                   "WHERE candidate = 1 ORDER BY episode",
-                  7),
+                  8),
             (std::vector<std::vector<std::string>>{
-                {"1", "0", std::to_string(first.record.episode_seeds[0]), "39", "1.0", "1", "0"},
-                {"1", "1", std::to_string(first.record.episode_seeds[1]), "39", "1.0", "1", "0"}}));
+                {"1", "0", std::to_string(first.record.episode_seeds[0]), "39", "1.0", "3", "1", "0"},
+                {"1", "1", std::to_string(first.record.episode_seeds[1]), "39", "1.0", "3", "1", "0"}}));
 
   // A store that records episodes refuses an evaluation without them.
   const absl::Status without = store->CommitGeneration(MakeGeneration(settings_, 2).Report());
