@@ -130,5 +130,19 @@ TEST(ExperimentConfigTest, ResolvedConfigResolvesToItself) {
   }
 }
 
+// docs/presets/unseen-traffic.json (docs/benchmarks.md, "Fronts on unseen
+// traffic"): a valid config that drives no more training episodes than the
+// paper's protocol (1000 evaluations x 2 episodes).
+TEST(ExperimentConfigTest, UnseenTrafficPresetKeepsThePaperEpisodeBudget) {
+  absl::StatusOr<neuroaction::proto::ExperimentConfig> preset =
+      LoadExperimentConfig(NEUROACTION_TEST_DATA_DIR "/../../docs/presets/unseen-traffic.json");
+  ASSERT_TRUE(preset.ok()) << preset.status();
+  absl::StatusOr<ExperimentSettings> settings = ResolveExperimentConfig(*preset);
+  ASSERT_TRUE(settings.ok()) << settings.status();
+  EXPECT_EQ(settings->episodes_per_evaluation, 20);
+  EXPECT_EQ(static_cast<int64_t>(settings->evaluations) * settings->episodes_per_evaluation,
+            static_cast<int64_t>(kDefaultEvaluations) * kDefaultEpisodesPerEvaluation);
+}
+
 }  // namespace
 }  // namespace neuroaction::coordinator
