@@ -305,8 +305,10 @@ TEST_F(WorkerProcessTest, ReflectionListsTheServicesAndDescribesTheWorker) {
 }
 
 TEST_F(WorkerProcessTest, SigtermFinishesTheBatchInFlightThenExitsZero) {
-  // 8,000 episodes: seconds on two idle cores, so SIGTERM 300 ms in always
-  // finds the batch in flight (100 x 3 episodes finished first on an idle machine).
+  // 8,000 episodes: seconds on two idle cores. SIGTERM goes once the worker
+  // logs the batch's problem (inside its handler), not after a fixed sleep: on
+  // a loaded machine the request may not have arrived 300 ms after the call,
+  // and a shutdown cancels a call the server has not yet started.
   const Eigen::MatrixXd decisions = problem::testing::UniformDecisions(1000, dimension_, 8);
   const v1::EvaluateRequest request =
       MakeRequest(spec_, decisions, [](int) { return std::vector<uint64_t>{21, 22, 23, 24, 25, 26, 27, 28}; });
@@ -319,7 +321,11 @@ TEST_F(WorkerProcessTest, SigtermFinishesTheBatchInFlightThenExitsZero) {
     answered = std::chrono::steady_clock::now();
     done = true;
   });
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (worker_.Stderr().find("new problem") == std::string::npos && !done &&
+         std::chrono::steady_clock::now() < give_up) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
   const auto signalled = std::chrono::steady_clock::now();
   const bool in_flight = !done;
   worker_.Signal(SIGTERM);
