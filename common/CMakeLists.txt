@@ -1,7 +1,7 @@
 # The libraries, one folder per layer; a folder only includes folders above
 # it in this list:
-#   io, random, metrics, policy   (ground floor: std, Eigen, abseil)
-#   highway (simulator: std, Eigen, random), moea (metrics, proto messages)
+#   io, random, metrics, policy   (ground floor: std, Eigen, abseil; policy uses random)
+#   highway (simulator: std, Eigen, random), moea (metrics, random, proto messages)
 #   problem (highway, policy), scenario (highway), render (highway)
 #   problem/local (the episode runner and thread-pool evaluator)
 #   cli (command-line plumbing every binary shares: absl only)

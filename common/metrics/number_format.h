@@ -1,5 +1,6 @@
-// Numbers in error messages, written so that the value can be copied back
-// exactly (shortest round-trip form), e.g. "1.1" rather than "1.10000".
+// Numbers as text, in the shortest form that reads back as the same double
+// (std::to_chars), e.g. "1.1" rather than "1.10000" or "1.1000000000000001":
+// error messages, the CSV and the numbers the neuroaction tool prints.
 #pragma once
 
 #include <string>

@@ -1,9 +1,10 @@
 // The random source of every MOEA in this folder. Wraps std::mt19937_64
-// (whose sequence is fixed by the C++ standard) and derives doubles, integers
-// and permutations with our own arithmetic instead of <random>
-// distributions, whose algorithms differ between standard libraries: a run
-// is then reproducible bit for bit on any platform, and the whole state is
-// one string that SaveState/RestoreState can carry.
+// (whose sequence is fixed by the C++ standard) and derives doubles
+// (common/random/portable_random.h), integers and permutations with our own
+// arithmetic instead of <random> distributions, whose algorithms differ
+// between standard libraries: a run is then reproducible bit for bit on any
+// platform, and the whole state is one string that SaveState/RestoreState
+// can carry.
 #pragma once
 
 #include <cstdint>
@@ -14,6 +15,7 @@
 
 #include "absl/status/status.h"
 #include "absl/strings/string_view.h"
+#include "common/random/portable_random.h"
 
 namespace neuroaction::moea {
 
@@ -22,7 +24,7 @@ class Rng {
   explicit Rng(uint64_t seed) : engine_(seed) {}
 
   // Uniform in [0, 1), 53 random bits.
-  double Uniform01() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
+  double Uniform01() { return random::UniformUnit(engine_); }
 
   // Uniform in [lower, upper).
   double Uniform(double lower, double upper) { return lower + (upper - lower) * Uniform01(); }

@@ -15,6 +15,6 @@ add_library(neuroaction_policy
 neuroaction_strict(neuroaction_policy)
 target_include_directories(neuroaction_policy PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(neuroaction_policy
-  PUBLIC Eigen3::Eigen absl::status absl::statusor absl::strings
+  PUBLIC Eigen3::Eigen absl::status absl::statusor absl::strings neuroaction_random
   PRIVATE neuroaction_io nlohmann_json::nlohmann_json)
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <vector>
 
-#include "common/policy/portable_random.h"
+#include "common/random/portable_random.h"
 
 namespace neuroaction::policy {
 
@@ -81,7 +81,7 @@ int DeterministicAction(std::span<const float> logits) {
 }
 
 int SampleSoftmaxAction(std::span<const float> logits, std::mt19937_64& rng) {
-  const double u = UniformUnit(rng);
+  const double u = random::UniformUnit(rng);
   const int best = ArgmaxAction(logits);
   const double largest = logits[best];
   if (!std::isfinite(largest)) return best;

@@ -5,7 +5,7 @@
 #include "Eigen/QR"
 #include "absl/strings/str_cat.h"
 #include "common/policy/encoding.h"
-#include "common/policy/portable_random.h"
+#include "common/random/portable_random.h"
 
 namespace neuroaction::policy {
 
@@ -15,7 +15,7 @@ Eigen::MatrixXd OrthogonalMatrix(int rows, int cols, double gain, std::mt19937_6
   double* data = gaussian.data();
   const Eigen::Index count = gaussian.size();
   for (Eigen::Index i = 0; i < count; i += 2) {
-    const NormalPair pair = StandardNormalPair(rng);
+    const random::NormalPair pair = random::StandardNormalPair(rng);
     data[i] = pair.first;
     if (i + 1 < count) data[i + 1] = pair.second;
   }

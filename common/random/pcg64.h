@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "common/random/pcg64_state.h"
+#include "common/random/portable_random.h"
 #include "common/random/seed_sequence.h"
 #include "common/random/uint128.h"
 
@@ -44,7 +45,7 @@ class Pcg64 {
 
   // next_double: the top 53 bits of a 64-bit output, scaled to [0, 1). Does
   // not touch the 32-bit buffer.
-  double NextDouble() { return static_cast<double>(NextUint64() >> 11) * (1.0 / 9007199254740992.0); }
+  double NextDouble() { return UniformUnitFromBits(NextUint64()); }
 
   const Pcg64State& state() const { return state_; }
   void set_state(const Pcg64State& state) { state_ = state; }

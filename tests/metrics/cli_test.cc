@@ -27,7 +27,7 @@ class MetricsCliTest : public testing::BinaryTest {
   CommandResult Execute(const std::string& arguments) const { return RunTool(arguments); }
 };
 
-TEST_F(MetricsCliTest, HvReadsObjectiveColumnsByNameAndPrintsAllDigits) {
+TEST_F(MetricsCliTest, HvReadsObjectiveColumnsByNameAndPrintsTheExactDouble) {
   // Columns out of order, a decision column, a dominated row, a row outside
   // the reference point and a duplicate.
   const std::string csv = Write("front.csv",
@@ -44,7 +44,7 @@ TEST_F(MetricsCliTest, HvReadsObjectiveColumnsByNameAndPrintsAllDigits) {
   points << 0.1, 0.8, 0.35, 0.3, 0.4, 0.45, 0.9, 0.1, 0.9, 0.1, 1.3, 0.05;
   const absl::StatusOr<double> expected = Hypervolume(points, Eigen::Vector2d(1.1, 1.0));
   ASSERT_TRUE(expected.ok());
-  // 17 significant digits round-trip: the printed value is the double itself.
+  // Shortest round-trip form: the printed value is the double itself.
   EXPECT_EQ(std::strtod(run.out.c_str(), nullptr), *expected) << run.out;
   EXPECT_EQ(run.out.back(), '\n');
   // Staircase (0.1, 0.8), (0.35, 0.3), (0.9, 0.1); horizontal strips to f1 = 1.1.

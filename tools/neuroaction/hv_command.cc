@@ -22,6 +22,7 @@
 #include "tools/neuroaction/flags.h"
 #include "common/io/file.h"
 #include "common/metrics/hypervolume.h"
+#include "common/metrics/number_format.h"
 
 namespace neuroaction::cli {
 namespace {
@@ -165,7 +166,7 @@ int RunHvCommand(const std::vector<std::string>& args) {
                  std::string(hypervolume.status().message()).c_str());
     return 1;
   }
-  std::printf("%.17g\n", *hypervolume);
+  std::printf("%s\n", metrics::FormatNumber(*hypervolume).c_str());
   return 0;
 }
 

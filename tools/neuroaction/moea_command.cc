@@ -33,6 +33,7 @@
 #include "tools/neuroaction/commands.h"
 #include "tools/neuroaction/flags.h"
 #include "common/io/file.h"
+#include "common/metrics/number_format.h"
 #include "common/moea/algorithm_registry.h"
 #include "common/moea/front_quality.h"
 #include "common/moea/problem_runner.h"
@@ -61,20 +62,14 @@ std::string Usage() {
   return usage;
 }
 
-std::string RoundTrip(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.17g", value);
-  return buffer;
-}
-
 std::string PopulationCsv(const moea::ObjectiveMatrix& f, const moea::DecisionMatrix& x) {
   std::string csv;
   for (Eigen::Index k = 0; k < f.cols(); ++k) absl::StrAppend(&csv, k == 0 ? "" : ",", "f", k + 1);
   for (Eigen::Index j = 0; j < x.cols(); ++j) absl::StrAppend(&csv, ",x", j + 1);
   csv += "\n";
   for (Eigen::Index i = 0; i < f.rows(); ++i) {
-    for (Eigen::Index k = 0; k < f.cols(); ++k) absl::StrAppend(&csv, k == 0 ? "" : ",", RoundTrip(f(i, k)));
-    for (Eigen::Index j = 0; j < x.cols(); ++j) absl::StrAppend(&csv, ",", RoundTrip(x(i, j)));
+    for (Eigen::Index k = 0; k < f.cols(); ++k) absl::StrAppend(&csv, k == 0 ? "" : ",", metrics::FormatNumber(f(i, k)));
+    for (Eigen::Index j = 0; j < x.cols(); ++j) absl::StrAppend(&csv, ",", metrics::FormatNumber(x(i, j)));
     csv += "\n";
   }
   return csv;

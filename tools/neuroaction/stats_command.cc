@@ -1,6 +1,6 @@
 // `neuroaction stats --a FILE --b FILE`: compares two samples of an
 // indicator (one number a line in each file; blank lines ignored). Prints,
-// one number a line with 17 significant digits, in this order:
+// one number a line in shortest round-trip form, in this order:
 //   median(A), IQR(A), median(B), IQR(B), two-sided Wilcoxon rank-sum p
 // with R's definitions (median(), IQR() = type-7 quartiles, wilcox.test()).
 #include <charconv>
@@ -19,6 +19,7 @@
 #include "tools/neuroaction/commands.h"
 #include "tools/neuroaction/flags.h"
 #include "common/io/file.h"
+#include "common/metrics/number_format.h"
 #include "common/metrics/rank_sum_test.h"
 #include "common/metrics/sample_statistics.h"
 
@@ -88,7 +89,9 @@ int RunStatsCommand(const std::vector<std::string>& args) {
       return 1;
     }
   }
-  std::printf("%.17g\n%.17g\n%.17g\n%.17g\n%.17g\n", *median_a, *iqr_a, *median_b, *iqr_b, test->p_value);
+  for (double value : {*median_a, *iqr_a, *median_b, *iqr_b, test->p_value}) {
+    std::printf("%s\n", metrics::FormatNumber(value).c_str());
+  }
   return 0;
 }
 
