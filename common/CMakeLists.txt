@@ -1,6 +1,6 @@
 # The libraries, one folder per layer; a folder only includes folders above
 # it in this list:
-#   io, random, metrics, policy   (ground floor: std, Eigen, abseil; policy uses random)
+#   status, io, random, metrics, policy   (ground floor: std, Eigen, abseil; policy uses random)
 #   highway (simulator: std, Eigen, random), moea (metrics, random, proto messages)
 #   problem (highway, policy), scenario (highway), render (highway)
 #   problem/local (the episode runner and thread-pool evaluator)
@@ -8,6 +8,7 @@
 #   baseline (problem, policy, highway, moea's Das-Dennis weights): MORL-PG
 #   wire (neuroaction.v1 messages <-> problem types)
 #   service (gRPC servers, the worker service, registration: wire, problem/local)
+add_subdirectory(status)
 add_subdirectory(io)
 add_subdirectory(random)
 add_subdirectory(metrics)

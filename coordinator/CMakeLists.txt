@@ -22,8 +22,8 @@ target_include_directories(neuroaction_coordinator PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(neuroaction_coordinator
   PUBLIC neuroaction_problem neuroaction_baseline neuroaction_moea neuroaction_proto_messages neuroaction_metrics nlohmann_json::nlohmann_json
     absl::status absl::statusor
-  PRIVATE neuroaction_policy neuroaction_scenario neuroaction_io absl::strings spdlog::spdlog SQLite::SQLite3
-    protobuf::libprotobuf)
+  PRIVATE neuroaction_policy neuroaction_scenario neuroaction_io neuroaction_status absl::strings spdlog::spdlog
+    SQLite::SQLite3 protobuf::libprotobuf)
 
 # The distributed mode: a problem::Evaluator on gRPC workers (scheduling,
 # worker tracking, discovery) and the coordinator's own service

@@ -17,6 +17,7 @@
 #include "common/policy/architecture.h"
 #include "common/problem/objectives.h"
 #include "common/scenario/config_json.h"
+#include "common/status/status_macros.h"
 #include "google/protobuf/struct.pb.h"
 #include "google/protobuf/util/json_util.h"
 
@@ -78,57 +79,62 @@ absl::Status CheckApplies(absl::string_view parameter, bool present, const moea:
 
 absl::Status CheckAlgorithmParameters(const AlgorithmParameters& p, const moea::AlgorithmEntry& algorithm) {
   const std::string prefix = "algorithm_parameters.";
-  if (absl::Status s = CheckProbability(prefix + "crossover_probability", p.has_crossover_probability(),
-                                        p.crossover_probability());
-      !s.ok()) {
-    return s;
-  }
-  if (absl::Status s = CheckProbability(prefix + "mutation_probability", p.has_mutation_probability(),
-                                        p.mutation_probability());
-      !s.ok()) {
-    return s;
-  }
-  if (absl::Status s = CheckDistributionIndex(prefix + "crossover_distribution_index",
-                                              p.has_crossover_distribution_index(), p.crossover_distribution_index());
-      !s.ok()) {
-    return s;
-  }
-  if (absl::Status s = CheckDistributionIndex(prefix + "mutation_distribution_index",
-                                              p.has_mutation_distribution_index(), p.mutation_distribution_index());
-      !s.ok()) {
-    return s;
-  }
-  if (absl::Status s = CheckApplies("neighbourhood_size", p.has_neighbourhood_size(), algorithm);
-      !s.ok()) {
-    return s;
-  }
+  RETURN_IF_ERROR(
+      CheckProbability(prefix + "crossover_probability", p.has_crossover_probability(), p.crossover_probability()));
+  RETURN_IF_ERROR(
+      CheckProbability(prefix + "mutation_probability", p.has_mutation_probability(), p.mutation_probability()));
+  RETURN_IF_ERROR(CheckDistributionIndex(prefix + "crossover_distribution_index",
+                                         p.has_crossover_distribution_index(), p.crossover_distribution_index()));
+  RETURN_IF_ERROR(CheckDistributionIndex(prefix + "mutation_distribution_index",
+                                         p.has_mutation_distribution_index(), p.mutation_distribution_index()));
+  RETURN_IF_ERROR(CheckApplies("neighbourhood_size", p.has_neighbourhood_size(), algorithm));
   if (p.has_neighbourhood_size() && p.neighbourhood_size() < 2) {
     return FieldError(prefix + "neighbourhood_size", absl::StrCat(p.neighbourhood_size()), "an integer >= 2");
   }
-  if (absl::Status s = CheckApplies("neighbourhood_probability", p.has_neighbourhood_probability(), algorithm);
-      !s.ok()) {
-    return s;
-  }
-  if (absl::Status s = CheckProbability(prefix + "neighbourhood_probability", p.has_neighbourhood_probability(),
-                                        p.neighbourhood_probability());
-      !s.ok()) {
-    return s;
-  }
-  if (absl::Status s =
-          CheckApplies("max_replacements", p.has_max_replacements(), algorithm);
-      !s.ok()) {
-    return s;
-  }
+  RETURN_IF_ERROR(CheckApplies("neighbourhood_probability", p.has_neighbourhood_probability(), algorithm));
+  RETURN_IF_ERROR(CheckProbability(prefix + "neighbourhood_probability", p.has_neighbourhood_probability(),
+                                   p.neighbourhood_probability()));
+  RETURN_IF_ERROR(CheckApplies("max_replacements", p.has_max_replacements(), algorithm));
   if (p.has_max_replacements() && p.max_replacements() < 0) {
     return FieldError(prefix + "max_replacements", absl::StrCat(p.max_replacements()),
                       "an integer >= 0 (0 = unlimited)");
   }
-  if (absl::Status s = CheckApplies("hype_samples", p.has_hype_samples(), algorithm); !s.ok()) {
-    return s;
-  }
+  RETURN_IF_ERROR(CheckApplies("hype_samples", p.has_hype_samples(), algorithm));
   if (p.has_hype_samples() && p.hype_samples() < 1) {
     return FieldError(prefix + "hype_samples", absl::StrCat(p.hype_samples()), "an integer >= 1");
   }
+  return absl::OkStatus();
+}
+
+// algorithm (a registry name) and its algorithm_parameters.
+absl::Status ResolveAlgorithm(const ExperimentConfig& config, ExperimentSettings& settings) {
+  settings.algorithm = config.has_algorithm() ? config.algorithm() : kDefaultAlgorithm;
+  const moea::AlgorithmEntry* algorithm = moea::FindAlgorithm(settings.algorithm);
+  if (algorithm == nullptr) {
+    return FieldError("algorithm", Quoted(settings.algorithm),
+                      absl::StrCat("one of ", absl::StrJoin(moea::AlgorithmNames(), ", ")));
+  }
+  RETURN_IF_ERROR(CheckAlgorithmParameters(config.algorithm_parameters(), *algorithm));
+  settings.algorithm_parameters = config.algorithm_parameters();
+  return absl::OkStatus();
+}
+
+// population, evaluations, episodes_per_evaluation, seed and test_seeds.
+absl::Status ResolveBudget(const ExperimentConfig& config, ExperimentSettings& settings) {
+  ASSIGN_OR_RETURN(settings.population, IntInRange("population", config.has_population(), config.population(),
+                                                   kDefaultPopulation, 2, kMaxPopulation));
+  settings.evaluations = config.has_evaluations() ? config.evaluations() : kDefaultEvaluations;
+  if (settings.evaluations < settings.population) {
+    return FieldError("evaluations", absl::StrCat(settings.evaluations),
+                      absl::StrCat("at least the population (", settings.population,
+                                   "), the cost of the initial generation"));
+  }
+  ASSIGN_OR_RETURN(settings.episodes_per_evaluation,
+                   IntInRange("episodes_per_evaluation", config.has_episodes_per_evaluation(),
+                              config.episodes_per_evaluation(), kDefaultEpisodesPerEvaluation, 1, kMaxEpisodes));
+  settings.seed = config.has_seed() ? config.seed() : 0;
+  ASSIGN_OR_RETURN(settings.test_seeds, IntInRange("test_seeds", config.has_test_seeds(), config.test_seeds(),
+                                                   kDefaultTestSeeds, 1, kMaxTestSeeds));
   return absl::OkStatus();
 }
 
@@ -144,11 +150,57 @@ absl::StatusOr<highway::EnvConfig> ResolveEnv(const ExperimentConfig& config, st
       !s.ok()) {
     return absl::InvalidArgumentError(absl::StrCat("config field env_config: ", ProtobufMessage(s)));
   }
-  absl::StatusOr<nlohmann::json> dict = io::ParseJson(text, "config field env_config");
-  if (!dict.ok()) return dict.status();
-  absl::StatusOr<highway::EnvConfig> env = scenario::ParseEnvConfig(*dict, *base);
+  ASSIGN_OR_RETURN(const nlohmann::json dict, io::ParseJson(text, "config field env_config"));
+  absl::StatusOr<highway::EnvConfig> env = scenario::ParseEnvConfig(dict, *base);
   if (!env.ok()) return absl::InvalidArgumentError(absl::StrCat("config field env_config: ", env.status().message()));
   return env;
+}
+
+// policy: hidden layer widths and activation; the input and output sizes follow `env`.
+absl::StatusOr<policy::PolicyArchitecture> ResolveArchitecture(const neuroaction::proto::PolicyConfig& config,
+                                                               const highway::EnvConfig& env) {
+  std::vector<int> hidden_sizes(config.hidden_sizes().begin(), config.hidden_sizes().end());
+  if (hidden_sizes.empty()) hidden_sizes = policy::PolicyArchitecture{}.hidden_sizes;
+  for (size_t i = 0; i < hidden_sizes.size(); ++i) {
+    if (hidden_sizes[i] < 1 || hidden_sizes[i] > 4096) {
+      return FieldError(absl::StrCat("policy.hidden_sizes[", i, "]"), absl::StrCat(hidden_sizes[i]),
+                        "a layer width in [1, 4096]");
+    }
+  }
+  const std::string activation_name = config.has_activation() ? config.activation() : "tanh";
+  absl::StatusOr<policy::Activation> activation = policy::ParseActivation(activation_name);
+  if (!activation.ok()) {
+    return FieldError("policy.activation", Quoted(activation_name), "\"tanh\" or \"relu\"");
+  }
+  absl::StatusOr<policy::PolicyArchitecture> architecture = problem::ArchitectureFor(env, hidden_sizes, *activation);
+  if (!architecture.ok()) {
+    return absl::InvalidArgumentError(absl::StrCat("config field policy: ", architecture.status().message()));
+  }
+  return architecture;
+}
+
+// bounds: finite, lower < upper, default [-1, 1].
+absl::Status ResolveBounds(const neuroaction::proto::BoundsConfig& config, ExperimentSettings& settings) {
+  settings.lower_bound = config.has_lower() ? config.lower() : -1.0;
+  settings.upper_bound = config.has_upper() ? config.upper() : 1.0;
+  if (!std::isfinite(settings.lower_bound)) {
+    return FieldError("bounds.lower", metrics::FormatNumber(settings.lower_bound), "a finite number");
+  }
+  if (!std::isfinite(settings.upper_bound) || !(settings.upper_bound > settings.lower_bound)) {
+    return FieldError("bounds.upper", metrics::FormatNumber(settings.upper_bound),
+                      absl::StrCat("a finite number above bounds.lower (", metrics::FormatNumber(settings.lower_bound),
+                                   ")"));
+  }
+  return absl::OkStatus();
+}
+
+absl::StatusOr<problem::ObjectiveScaling> ResolveScaling(const ExperimentConfig& config) {
+  const std::string scaling_name = config.has_objective_scaling() ? config.objective_scaling() : "raw";
+  absl::StatusOr<problem::ObjectiveScaling> scaling = problem::ParseObjectiveScaling(scaling_name);
+  if (!scaling.ok()) {
+    return FieldError("objective_scaling", Quoted(scaling_name), "\"raw\" or \"weighted\"");
+  }
+  return scaling;
 }
 
 }  // namespace
@@ -180,85 +232,13 @@ absl::StatusOr<ExperimentConfig> LoadExperimentConfig(const std::string& path) {
 
 absl::StatusOr<ExperimentSettings> ResolveExperimentConfig(const ExperimentConfig& config) {
   ExperimentSettings settings;
-
-  settings.algorithm = config.has_algorithm() ? config.algorithm() : kDefaultAlgorithm;
-  const moea::AlgorithmEntry* algorithm = moea::FindAlgorithm(settings.algorithm);
-  if (algorithm == nullptr) {
-    return FieldError("algorithm", Quoted(settings.algorithm),
-                      absl::StrCat("one of ", absl::StrJoin(moea::AlgorithmNames(), ", ")));
-  }
-  if (absl::Status s = CheckAlgorithmParameters(config.algorithm_parameters(), *algorithm); !s.ok()) {
-    return s;
-  }
-  settings.algorithm_parameters = config.algorithm_parameters();
-
-  absl::StatusOr<int> population =
-      IntInRange("population", config.has_population(), config.population(), kDefaultPopulation, 2, kMaxPopulation);
-  if (!population.ok()) return population.status();
-  settings.population = *population;
-
-  settings.evaluations = config.has_evaluations() ? config.evaluations() : kDefaultEvaluations;
-  if (settings.evaluations < settings.population) {
-    return FieldError("evaluations", absl::StrCat(settings.evaluations),
-                      absl::StrCat("at least the population (", settings.population,
-                                   "), the cost of the initial generation"));
-  }
-
-  absl::StatusOr<int> episodes =
-      IntInRange("episodes_per_evaluation", config.has_episodes_per_evaluation(), config.episodes_per_evaluation(),
-                 kDefaultEpisodesPerEvaluation, 1, kMaxEpisodes);
-  if (!episodes.ok()) return episodes.status();
-  settings.episodes_per_evaluation = *episodes;
-
-  settings.seed = config.has_seed() ? config.seed() : 0;
-
-  absl::StatusOr<int> test_seeds =
-      IntInRange("test_seeds", config.has_test_seeds(), config.test_seeds(), kDefaultTestSeeds, 1, kMaxTestSeeds);
-  if (!test_seeds.ok()) return test_seeds.status();
-  settings.test_seeds = *test_seeds;
-
-  absl::StatusOr<highway::EnvConfig> env = ResolveEnv(config, settings.env_preset);
-  if (!env.ok()) return env.status();
-  settings.problem.env = *std::move(env);
-
-  std::vector<int> hidden_sizes(config.policy().hidden_sizes().begin(), config.policy().hidden_sizes().end());
-  if (hidden_sizes.empty()) hidden_sizes = policy::PolicyArchitecture{}.hidden_sizes;
-  for (size_t i = 0; i < hidden_sizes.size(); ++i) {
-    if (hidden_sizes[i] < 1 || hidden_sizes[i] > 4096) {
-      return FieldError(absl::StrCat("policy.hidden_sizes[", i, "]"), absl::StrCat(hidden_sizes[i]),
-                        "a layer width in [1, 4096]");
-    }
-  }
-  const std::string activation_name = config.policy().has_activation() ? config.policy().activation() : "tanh";
-  absl::StatusOr<policy::Activation> activation = policy::ParseActivation(activation_name);
-  if (!activation.ok()) {
-    return FieldError("policy.activation", Quoted(activation_name), "\"tanh\" or \"relu\"");
-  }
-  absl::StatusOr<policy::PolicyArchitecture> architecture =
-      problem::ArchitectureFor(settings.problem.env, hidden_sizes, *activation);
-  if (!architecture.ok()) {
-    return absl::InvalidArgumentError(absl::StrCat("config field policy: ", architecture.status().message()));
-  }
-  settings.problem.architecture = *std::move(architecture);
+  RETURN_IF_ERROR(ResolveAlgorithm(config, settings));
+  RETURN_IF_ERROR(ResolveBudget(config, settings));
+  ASSIGN_OR_RETURN(settings.problem.env, ResolveEnv(config, settings.env_preset));
+  ASSIGN_OR_RETURN(settings.problem.architecture, ResolveArchitecture(config.policy(), settings.problem.env));
   settings.problem.stochastic_actions = config.policy().stochastic_actions();
-
-  settings.lower_bound = config.bounds().has_lower() ? config.bounds().lower() : -1.0;
-  settings.upper_bound = config.bounds().has_upper() ? config.bounds().upper() : 1.0;
-  if (!std::isfinite(settings.lower_bound)) {
-    return FieldError("bounds.lower", metrics::FormatNumber(settings.lower_bound), "a finite number");
-  }
-  if (!std::isfinite(settings.upper_bound) || !(settings.upper_bound > settings.lower_bound)) {
-    return FieldError("bounds.upper", metrics::FormatNumber(settings.upper_bound),
-                      absl::StrCat("a finite number above bounds.lower (", metrics::FormatNumber(settings.lower_bound),
-                                   ")"));
-  }
-
-  const std::string scaling_name = config.has_objective_scaling() ? config.objective_scaling() : "raw";
-  absl::StatusOr<problem::ObjectiveScaling> scaling = problem::ParseObjectiveScaling(scaling_name);
-  if (!scaling.ok()) {
-    return FieldError("objective_scaling", Quoted(scaling_name), "\"raw\" or \"weighted\"");
-  }
-  settings.problem.scaling = *scaling;
+  RETURN_IF_ERROR(ResolveBounds(config.bounds(), settings));
+  ASSIGN_OR_RETURN(settings.problem.scaling, ResolveScaling(config));
 
   const std::string set_name = config.has_objective_set() ? config.objective_set() : "paper";
   absl::StatusOr<problem::ObjectiveSet> set = problem::ParseObjectiveSet(set_name);
@@ -286,11 +266,11 @@ absl::StatusOr<ExperimentSettings> ResolveExperimentConfig(const ExperimentConfi
       settings.reference_point[k] = config.reference_point(k);
     }
   }
-  if (absl::Status s = problem::ValidateProblemSpec(settings.problem); !s.ok()) return s;
+  RETURN_IF_ERROR(problem::ValidateProblemSpec(settings.problem));
   return settings;
 }
 
-ExperimentConfig ResolvedConfig(const ExperimentSettings& settings) {
+absl::StatusOr<ExperimentConfig> ResolvedConfig(const ExperimentSettings& settings) {
   ExperimentConfig config;
   config.set_algorithm(settings.algorithm);
   *config.mutable_algorithm_parameters() = settings.algorithm_parameters;
@@ -301,8 +281,11 @@ ExperimentConfig ResolvedConfig(const ExperimentSettings& settings) {
   config.set_test_seeds(settings.test_seeds);
   config.set_env_preset(settings.env_preset);
   const std::string env_json = scenario::EnvConfigToJson(settings.problem.env).dump();
-  // A dict produced by EnvConfigToJson is always a valid Struct.
-  (void)google::protobuf::util::JsonStringToMessage(env_json, config.mutable_env_config());
+  if (google::protobuf::util::Status s =
+          google::protobuf::util::JsonStringToMessage(env_json, config.mutable_env_config());
+      !s.ok()) {
+    return absl::InternalError(absl::StrCat("env config as a protobuf Struct: ", ProtobufMessage(s)));
+  }
   neuroaction::proto::PolicyConfig* policy_config = config.mutable_policy();
   for (int width : settings.problem.architecture.hidden_sizes) policy_config->add_hidden_sizes(width);
   policy_config->set_activation(policy::ActivationName(settings.problem.architecture.activation));
@@ -321,14 +304,23 @@ ExperimentConfig ResolvedConfig(const ExperimentSettings& settings) {
   return config;
 }
 
-nlohmann::json ConfigToJson(const ExperimentConfig& config) {
+absl::StatusOr<nlohmann::json> ConfigToJson(const ExperimentConfig& config) {
   google::protobuf::util::JsonPrintOptions options;
   options.preserve_proto_field_names = true;
   std::string text;
-  (void)google::protobuf::util::MessageToJsonString(config, &text, options);
+  if (google::protobuf::util::Status s = google::protobuf::util::MessageToJsonString(config, &text, options);
+      !s.ok()) {
+    return absl::InternalError(absl::StrCat("experiment config as JSON: ", ProtobufMessage(s)));
+  }
   nlohmann::json document = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
+  if (document.is_discarded()) return absl::InternalError("experiment config as JSON: protobuf wrote invalid JSON");
   if (config.has_seed()) document["seed"] = config.seed();
   return document;
+}
+
+absl::StatusOr<nlohmann::json> ResolvedConfigJson(const ExperimentSettings& settings) {
+  ASSIGN_OR_RETURN(const ExperimentConfig config, ResolvedConfig(settings));
+  return ConfigToJson(config);
 }
 
 }  // namespace neuroaction::coordinator

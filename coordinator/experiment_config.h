@@ -60,11 +60,17 @@ absl::StatusOr<ExperimentSettings> ResolveExperimentConfig(const neuroaction::pr
 
 // The config with every field set to its resolved value (env_config is the
 // full highway-env dict of the env), so that resolving it again gives the
-// same settings.
-neuroaction::proto::ExperimentConfig ResolvedConfig(const ExperimentSettings& settings);
+// same settings. InternalError only if protobuf refuses the env dict as a
+// Struct.
+absl::StatusOr<neuroaction::proto::ExperimentConfig> ResolvedConfig(const ExperimentSettings& settings);
 
 // A config as a JSON object with snake_case keys and the seed as a number
 // (the protobuf mapping would print 64-bit integers as strings).
-nlohmann::json ConfigToJson(const neuroaction::proto::ExperimentConfig& config);
+// InternalError only if protobuf cannot print it.
+absl::StatusOr<nlohmann::json> ConfigToJson(const neuroaction::proto::ExperimentConfig& config);
+
+// ConfigToJson(ResolvedConfig(settings)): the "config" that summary.json
+// and suite.json record.
+absl::StatusOr<nlohmann::json> ResolvedConfigJson(const ExperimentSettings& settings);
 
 }  // namespace neuroaction::coordinator

@@ -13,6 +13,7 @@
 #include "common/policy/layout.h"
 #include "common/policy/policy_file.h"
 #include "common/problem/objective_set.h"
+#include "common/status/status_macros.h"
 
 namespace neuroaction::coordinator {
 namespace {
@@ -53,8 +54,9 @@ std::string FrontCsv(const ExperimentSettings& settings, const ExperimentResult&
 
 }  // namespace
 
-nlohmann::ordered_json SummaryJson(const ExperimentSettings& settings, const ExperimentResult& result,
-                                   const nlohmann::ordered_json& baseline) {
+absl::StatusOr<nlohmann::ordered_json> SummaryJson(const ExperimentSettings& settings, const ExperimentResult& result,
+                                                   const nlohmann::ordered_json& baseline) {
+  ASSIGN_OR_RETURN(const nlohmann::json config, ResolvedConfigJson(settings));
   nlohmann::ordered_json names = nlohmann::ordered_json::array();
   for (const std::string& name : problem::ColumnNamesOf(settings.objective_set)) names.push_back(name);
   nlohmann::ordered_json front_train = nlohmann::ordered_json::array();
@@ -78,7 +80,7 @@ nlohmann::ordered_json SummaryJson(const ExperimentSettings& settings, const Exp
       {"front_train", front_train},
       {"front_test", front_test},
       {"wall_seconds", result.wall_seconds},
-      {"config", nlohmann::ordered_json(ConfigToJson(ResolvedConfig(settings)))},
+      {"config", nlohmann::ordered_json(config)},
   };
   if (settings.objective_set != problem::ObjectiveSet::kPaper) {
     // Which of objective_names the MOEA minimised and which it held as hard
@@ -94,6 +96,7 @@ absl::Status WriteExperimentOutput(const ExperimentSettings& settings, const Exp
                                    const std::string& directory, const nlohmann::ordered_json& baseline) {
   const std::filesystem::path root(directory);
   const std::filesystem::path policies = root / "policies";
+  ASSIGN_OR_RETURN(const nlohmann::ordered_json summary, SummaryJson(settings, result, baseline));
   std::error_code error;
   std::filesystem::create_directories(policies, error);
   if (error) {
@@ -105,12 +108,12 @@ absl::Status WriteExperimentOutput(const ExperimentSettings& settings, const Exp
     if (entry.path().extension() == ".safetensors") std::filesystem::remove(entry.path(), error);
   }
   for (const FrontPolicy& member : result.front) {
-    absl::StatusOr<policy::MlpPolicy> decoded = policy::DecodePolicy(
-        settings.problem.architecture,
-        std::span<const double>(member.decision.data(), static_cast<size_t>(member.decision.size())));
-    if (!decoded.ok()) return decoded.status();
-    const std::string path = (policies / absl::StrCat(member.id, ".safetensors")).string();
-    if (absl::Status s = policy::WritePolicyFile(path, *decoded); !s.ok()) return s;
+    ASSIGN_OR_RETURN(const policy::MlpPolicy decoded,
+                     policy::DecodePolicy(settings.problem.architecture,
+                                          std::span<const double>(member.decision.data(),
+                                                                  static_cast<size_t>(member.decision.size()))));
+    RETURN_IF_ERROR(
+        policy::WritePolicyFile((policies / absl::StrCat(member.id, ".safetensors")).string(), decoded));
   }
   absl::StatusOr<policy::ParameterLayout> layout = policy::ParameterLayout::ForArchitecture(settings.problem.architecture);
   if (!layout.ok()) return layout.status();
@@ -118,7 +121,7 @@ absl::Status WriteExperimentOutput(const ExperimentSettings& settings, const Exp
   if (absl::Status s = io::WriteFile((root / "generations.csv").string(), GenerationsCsv(result)); !s.ok()) return s;
   if (absl::Status s = io::WriteFile((root / "front.csv").string(), FrontCsv(settings, result)); !s.ok()) return s;
   // summary.json last: its presence means the directory is complete.
-  return io::WriteFile((root / "summary.json").string(), SummaryJson(settings, result, baseline).dump(2) + "\n");
+  return io::WriteFile((root / "summary.json").string(), summary.dump(2) + "\n");
 }
 
 }  // namespace neuroaction::coordinator

@@ -24,8 +24,8 @@ namespace neuroaction::coordinator {
 
 // The summary.json document; `baseline`, unless null, is written last under
 // "baseline".
-nlohmann::ordered_json SummaryJson(const ExperimentSettings& settings, const ExperimentResult& result,
-                                   const nlohmann::ordered_json& baseline = nullptr);
+absl::StatusOr<nlohmann::ordered_json> SummaryJson(const ExperimentSettings& settings, const ExperimentResult& result,
+                                                   const nlohmann::ordered_json& baseline = nullptr);
 
 // Creates `directory` if needed and writes every file above (each atomically).
 absl::Status WriteExperimentOutput(const ExperimentSettings& settings, const ExperimentResult& result,

@@ -9,6 +9,7 @@
 #include "absl/strings/str_cat.h"
 #include "common/io/file.h"
 #include "common/io/json_reader.h"
+#include "common/status/status_macros.h"
 #include "coordinator/experiment_output.h"
 #include "coordinator/experiment_run.h"
 #include "coordinator/morl_pg_run.h"
@@ -21,18 +22,18 @@ absl::StatusOr<std::optional<nlohmann::json>> CompletedSummary(const std::filesy
   const std::filesystem::path path = run_directory / "summary.json";
   std::error_code error;
   if (!std::filesystem::exists(path, error)) return std::optional<nlohmann::json>();
-  absl::StatusOr<nlohmann::json> summary = io::ReadJsonFile(path.string());
-  if (!summary.ok()) return summary.status();
-  if (!summary->is_object()) {
+  ASSIGN_OR_RETURN(nlohmann::json summary, io::ReadJsonFile(path.string()));
+  if (!summary.is_object()) {
     return absl::FailedPreconditionError(absl::StrCat(path.string(), " is not a JSON object; delete the run directory to redo it"));
   }
-  return std::optional<nlohmann::json>(*std::move(summary));
+  return std::optional<nlohmann::json>(std::move(summary));
 }
 
 // The part of a summary that identifies what was run.
 absl::Status CheckSameRun(const nlohmann::json& summary, const ExperimentSettings& settings,
                           const nlohmann::json* baseline_settings, const std::filesystem::path& run_directory) {
-  bool same = summary.contains("config") && summary["config"] == nlohmann::json(ConfigToJson(ResolvedConfig(settings)));
+  ASSIGN_OR_RETURN(const nlohmann::json config, ResolvedConfigJson(settings));
+  bool same = summary.contains("config") && summary["config"] == config;
   if (same && baseline_settings != nullptr) {
     same = summary.contains("baseline") && summary["baseline"].is_object();
     for (const auto& [key, value] : baseline_settings->items()) {
@@ -57,18 +58,14 @@ SuiteProgress Completed(const nlohmann::json& summary) {
 
 absl::Status CheckSuiteFile(const Suite& suite, const std::filesystem::path& directory) {
   const std::filesystem::path path = directory / "suite.json";
-  const nlohmann::ordered_json resolved = ResolvedSuiteJson(suite);
-  absl::StatusOr<std::optional<nlohmann::json>> existing = [&]() -> absl::StatusOr<std::optional<nlohmann::json>> {
-    std::error_code error;
-    if (!std::filesystem::exists(path, error)) return std::optional<nlohmann::json>();
-    absl::StatusOr<nlohmann::json> existing = io::ReadJsonFile(path.string());
-    if (!existing.ok()) return existing.status();
-    return std::optional<nlohmann::json>(*std::move(existing));
-  }();
-  if (!existing.ok()) return existing.status();
-  if (existing->has_value() && **existing != nlohmann::json(resolved)) {
-    return absl::FailedPreconditionError(absl::StrCat(path.string(), " describes another suite than '", suite.name,
-                                                      "'; use another output directory"));
+  ASSIGN_OR_RETURN(const nlohmann::ordered_json resolved, ResolvedSuiteJson(suite));
+  std::error_code error;
+  if (std::filesystem::exists(path, error)) {
+    ASSIGN_OR_RETURN(const nlohmann::json existing, io::ReadJsonFile(path.string()));
+    if (existing != nlohmann::json(resolved)) {
+      return absl::FailedPreconditionError(absl::StrCat(path.string(), " describes another suite than '",
+                                                        suite.name, "'; use another output directory"));
+    }
   }
   return io::WriteFile(path.string(), resolved.dump(2) + "\n");
 }
@@ -94,7 +91,7 @@ absl::Status RunSuite(const Suite& suite, const std::string& directory, const Su
   std::error_code error;
   std::filesystem::create_directories(root, error);
   if (error) return absl::InternalError(absl::StrCat("cannot create ", root.string(), ": ", error.message()));
-  if (absl::Status s = CheckSuiteFile(suite, root); !s.ok()) return s;
+  RETURN_IF_ERROR(CheckSuiteFile(suite, root));
 
   const int per_round = static_cast<int>(suite.algorithms.size()) + (suite.baseline ? 1 : 0);
   const int total = suite.runs * per_round;
@@ -119,23 +116,18 @@ absl::Status RunSuite(const Suite& suite, const std::string& directory, const Su
   using Execute = std::function<absl::StatusOr<RunOutcome>(problem::Evaluator&)>;
   auto run_one = [&](const std::string& run, const ExperimentSettings& settings,
                      const nlohmann::json* baseline_settings, const Execute& execute) -> absl::Status {
-    absl::StatusOr<std::optional<nlohmann::json>> summary = CompletedSummary(root / run);
-    if (!summary.ok()) return summary.status();
-    if (summary->has_value()) {
-      if (absl::Status s = CheckSameRun(**summary, settings, baseline_settings, root / run); !s.ok()) return s;
-      SuiteProgress progress = Completed(**summary);
+    ASSIGN_OR_RETURN(const std::optional<nlohmann::json> summary, CompletedSummary(root / run));
+    if (summary.has_value()) {
+      RETURN_IF_ERROR(CheckSameRun(*summary, settings, baseline_settings, root / run));
+      SuiteProgress progress = Completed(*summary);
       progress.skipped = true;
       report(progress, run);
       return absl::OkStatus();
     }
-    absl::StatusOr<std::unique_ptr<problem::Evaluator>> evaluator = options.make_evaluator(settings.problem);
-    if (!evaluator.ok()) return evaluator.status();
-    absl::StatusOr<RunOutcome> outcome = execute(**evaluator);
+    ASSIGN_OR_RETURN(const std::unique_ptr<problem::Evaluator> evaluator, options.make_evaluator(settings.problem));
+    absl::StatusOr<RunOutcome> outcome = execute(*evaluator);
     if (!outcome.ok()) return absl::Status(outcome.status().code(), absl::StrCat(run, ": ", outcome.status().message()));
-    if (absl::Status s = WriteExperimentOutput(settings, outcome->result, (root / run).string(), outcome->baseline);
-        !s.ok()) {
-      return s;
-    }
+    RETURN_IF_ERROR(WriteExperimentOutput(settings, outcome->result, (root / run).string(), outcome->baseline));
     SuiteProgress progress;
     progress.hv_train = outcome->result.hv_train;
     progress.hv_test = outcome->result.hv_test;
@@ -151,9 +143,8 @@ absl::Status RunSuite(const Suite& suite, const std::string& directory, const Su
       absl::Status status =
           run_one(SuiteRunDirectory(algorithm, k), settings, nullptr,
                   [&](problem::Evaluator& evaluator) -> absl::StatusOr<RunOutcome> {
-                    absl::StatusOr<ExperimentResult> result = RunExperiment(settings, evaluator);
-                    if (!result.ok()) return result.status();
-                    return RunOutcome{*std::move(result), nullptr};
+                    ASSIGN_OR_RETURN(ExperimentResult result, RunExperiment(settings, evaluator));
+                    return RunOutcome{std::move(result), nullptr};
                   });
       if (!status.ok()) return status;
     }
@@ -164,11 +155,10 @@ absl::Status RunSuite(const Suite& suite, const std::string& directory, const Su
     absl::Status status =
         run_one(SuiteBaselineDirectory(k), settings, &baseline_settings,
                 [&](problem::Evaluator& evaluator) -> absl::StatusOr<RunOutcome> {
-                  absl::StatusOr<MorlPgRun> run = RunMorlPg(settings, baseline.morl_pg, evaluator,
-                                                            options.training_threads);
-                  if (!run.ok()) return run.status();
-                  nlohmann::ordered_json record = MorlPgSummary(baseline.morl_pg, baseline.network, *run);
-                  return RunOutcome{std::move(run->result), std::move(record)};
+                  ASSIGN_OR_RETURN(MorlPgRun run,
+                                   RunMorlPg(settings, baseline.morl_pg, evaluator, options.training_threads));
+                  nlohmann::ordered_json record = MorlPgSummary(baseline.morl_pg, baseline.network, run);
+                  return RunOutcome{std::move(run.result), std::move(record)};
                 });
     if (!status.ok()) return status;
   }

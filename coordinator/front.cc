@@ -6,6 +6,7 @@
 #include "common/metrics/hypervolume.h"
 #include "common/metrics/pareto.h"
 #include "common/moea/constrained_sort.h"
+#include "common/status/status_macros.h"
 
 namespace neuroaction::coordinator {
 

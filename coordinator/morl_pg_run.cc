@@ -8,6 +8,7 @@
 #include "common/metrics/pareto.h"
 #include "common/problem/problem_spec.h"
 #include "common/problem/seed_derivation.h"
+#include "common/status/status_macros.h"
 #include "coordinator/front.h"
 #include "spdlog/spdlog.h"
 
@@ -30,12 +31,9 @@ absl::StatusOr<GenerationRecord> Record(int64_t generation, int64_t episodes, in
   GenerationRecord record;
   record.generation = generation;
   record.evaluations = episodes / episodes_per_evaluation;
-  absl::StatusOr<double> hv = FrontHypervolume(objectives, reference);
-  if (!hv.ok()) return hv.status();
-  record.hypervolume = *hv;
-  absl::StatusOr<std::vector<int>> non_dominated = metrics::NonDominatedIndices(objectives);
-  if (!non_dominated.ok()) return non_dominated.status();
-  record.front_size = static_cast<int>(non_dominated->size());
+  ASSIGN_OR_RETURN(record.hypervolume, FrontHypervolume(objectives, reference));
+  ASSIGN_OR_RETURN(const std::vector<int> non_dominated, metrics::NonDominatedIndices(objectives));
+  record.front_size = static_cast<int>(non_dominated.size());
   record.seconds = seconds;
   record.episode_seeds = std::move(seeds);
   return record;
@@ -46,7 +44,7 @@ absl::StatusOr<GenerationRecord> Record(int64_t generation, int64_t episodes, in
 absl::StatusOr<ExperimentSettings> MorlPgRunSettings(const ExperimentSettings& comparison,
                                                      const baseline::MorlPgSettings& morl_pg,
                                                      const MorlPgNetwork& network) {
-  if (absl::Status s = baseline::ValidateMorlPgSettings(morl_pg); !s.ok()) return s;
+  RETURN_IF_ERROR(baseline::ValidateMorlPgSettings(morl_pg));
   if (comparison.objective_set != problem::ObjectiveSet::kPaper) {
     // Its scalarisation weighs the paper's three reward components.
     return absl::InvalidArgumentError(absl::StrCat("MORL-PG: objective_set \"",
@@ -63,10 +61,9 @@ absl::StatusOr<ExperimentSettings> MorlPgRunSettings(const ExperimentSettings& c
   }
   settings.problem.architecture = *std::move(architecture);
   settings.problem.stochastic_actions = false;  // scored deterministically, as SPEC section 6 asks
-  absl::StatusOr<Eigen::MatrixXd> weights = baseline::MorlPgWeights(morl_pg.weight_vectors);
-  if (!weights.ok()) return weights.status();
-  settings.population = static_cast<int>(weights->rows());
-  if (absl::Status s = problem::ValidateProblemSpec(settings.problem); !s.ok()) return s;
+  ASSIGN_OR_RETURN(const Eigen::MatrixXd weights, baseline::MorlPgWeights(morl_pg.weight_vectors));
+  settings.population = static_cast<int>(weights.rows());
+  RETURN_IF_ERROR(problem::ValidateProblemSpec(settings.problem));
   return settings;
 }
 
@@ -78,49 +75,43 @@ absl::StatusOr<MorlPgRun> RunMorlPg(const ExperimentSettings& settings, const ba
   }
   baseline::MorlPgSettings scored = morl_pg;
   scored.scoring_episodes = settings.episodes_per_evaluation;
-  absl::StatusOr<std::unique_ptr<baseline::MorlPgTrainer>> trainer =
-      baseline::MorlPgTrainer::Create(settings.problem, scored, settings.seed, threads);
-  if (!trainer.ok()) return trainer.status();
+  ASSIGN_OR_RETURN(const std::unique_ptr<baseline::MorlPgTrainer> trainer,
+                   baseline::MorlPgTrainer::Create(settings.problem, scored, settings.seed, threads));
   MorlPgRun run;
-  run.budget = (*trainer)->budget();
-  run.weights = (*trainer)->weights();
+  run.budget = trainer->budget();
+  run.weights = trainer->weights();
   spdlog::info("{}: {} weight vectors, {} updates of {} episodes each, {} training + {} scoring episodes of {}",
                settings.algorithm, run.budget.policies, run.budget.updates, scored.batch_episodes,
                run.budget.training_episodes, run.budget.scoring_episodes, scored.episode_budget);
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
 
   ExperimentResult& result = run.result;
-  while (!(*trainer)->done()) {
-    absl::StatusOr<baseline::MorlPgUpdate> update = (*trainer)->RunUpdate();
-    if (!update.ok()) return update.status();
-    absl::StatusOr<GenerationRecord> record =
-        Record(update->update, update->training_episodes, settings.episodes_per_evaluation, update->batch_objectives,
-               settings.reference_point, elapsed(), update->seeds);
-    if (!record.ok()) return record.status();
-    spdlog::info("update {}/{}  episodes {}  batch hv {:.6g}  front {}", update->update, run.budget.updates,
-                 update->training_episodes, record->hypervolume, record->front_size);
-    result.history.push_back(*std::move(record));
+  while (!trainer->done()) {
+    ASSIGN_OR_RETURN(const baseline::MorlPgUpdate update, trainer->RunUpdate());
+    ASSIGN_OR_RETURN(GenerationRecord record,
+                     Record(update.update, update.training_episodes, settings.episodes_per_evaluation,
+                            update.batch_objectives, settings.reference_point, elapsed(), update.seeds));
+    spdlog::info("update {}/{}  episodes {}  batch hv {:.6g}  front {}", update.update, run.budget.updates,
+                 update.training_episodes, record.hypervolume, record.front_size);
+    result.history.push_back(std::move(record));
   }
 
-  const Eigen::MatrixXd parameters = (*trainer)->Parameters();
+  const Eigen::MatrixXd parameters = trainer->Parameters();
   const int64_t scoring_generation = run.budget.updates + 1;
   std::vector<uint64_t> scoring_seeds =
       problem::TrainingSeeds(settings.seed, scoring_generation, settings.episodes_per_evaluation);
-  absl::StatusOr<problem::BatchEvaluation> scores = evaluator.Evaluate(parameters, scoring_seeds, {});
-  if (!scores.ok()) return scores.status();
-  absl::StatusOr<Front> front = ExtractFront(parameters, scores->objectives);
-  if (!front.ok()) return front.status();
-  run.front_learners = front->rows;
+  ASSIGN_OR_RETURN(const problem::BatchEvaluation scores, evaluator.Evaluate(parameters, scoring_seeds, {}));
+  ASSIGN_OR_RETURN(const Front front, ExtractFront(parameters, scores.objectives));
+  run.front_learners = front.rows;
 
   result.population = run.budget.policies;
   result.training_episodes = run.budget.total_episodes;
   result.evaluations = run.budget.total_episodes / settings.episodes_per_evaluation;
-  if (absl::Status s = ScoreFront(settings, *front, evaluator, result); !s.ok()) return s;
-  absl::StatusOr<GenerationRecord> last =
-      Record(scoring_generation, run.budget.total_episodes, settings.episodes_per_evaluation, front->objectives,
-             settings.reference_point, elapsed(), std::move(scoring_seeds));
-  if (!last.ok()) return last.status();
-  result.history.push_back(*std::move(last));
+  RETURN_IF_ERROR(ScoreFront(settings, front, evaluator, result));
+  ASSIGN_OR_RETURN(GenerationRecord last,
+                   Record(scoring_generation, run.budget.total_episodes, settings.episodes_per_evaluation,
+                          front.objectives, settings.reference_point, elapsed(), std::move(scoring_seeds)));
+  result.history.push_back(std::move(last));
   result.generations = static_cast<int64_t>(result.history.size());
   result.wall_seconds = elapsed();
   spdlog::info("done in {:.2f} s: front {} of {} policies, hv_train {:.6g}, hv_test {:.6g}", result.wall_seconds,

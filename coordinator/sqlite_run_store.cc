@@ -162,7 +162,9 @@ absl::StatusOr<std::unique_ptr<SqliteRunStore>> SqliteRunStore::Create(const std
                                                                        const RunStoreOptions& options) {
   absl::StatusOr<std::unique_ptr<SqliteDatabase>> database = SqliteDatabase::Open(path, SqliteDatabase::Mode::kCreate);
   if (!database.ok()) return database.status();
-  const std::string config = ConfigToJson(ResolvedConfig(settings)).dump();
+  absl::StatusOr<nlohmann::json> resolved = ResolvedConfigJson(settings);
+  if (!resolved.ok()) return resolved.status();
+  const std::string config = resolved->dump();
   absl::Status status = Configure(**database);
   if (status.ok()) {
     status = (*database)->Transaction("creating the run store", [&]() -> absl::Status {

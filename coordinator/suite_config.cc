@@ -10,6 +10,7 @@
 #include "common/io/json_reader.h"
 #include "common/moea/algorithm_registry.h"
 #include "common/policy/architecture.h"
+#include "common/status/status_macros.h"
 
 namespace neuroaction::coordinator {
 namespace {
@@ -115,7 +116,7 @@ absl::StatusOr<SuiteAlgorithm> ParseAlgorithm(const nlohmann::json& entry, const
   if (entry.is_string()) {
     algorithm.algorithm = entry.get<std::string>();
   } else if (entry.is_object()) {
-    if (absl::Status s = CheckKeys(entry, {"name", "algorithm", "config"}, context); !s.ok()) return s;
+    RETURN_IF_ERROR(CheckKeys(entry, {"name", "algorithm", "config"}, context));
     if (!entry.contains("algorithm") || !entry["algorithm"].is_string()) {
       return context.Error("expected \"algorithm\": one of nsga2, nsga3, moead, moeadd, hype");
     }
@@ -143,24 +144,18 @@ absl::StatusOr<SuiteAlgorithm> ParseAlgorithm(const nlohmann::json& entry, const
   if (!safe) {
     return context.Error(absl::StrCat("name \"", algorithm.name, "\": expected letters, digits, '.', '_' or '-'"));
   }
-  if (absl::Status s = CheckSuiteOwnsKeys(algorithm.config, context.At("config")); !s.ok()) return s;
-  absl::StatusOr<ExperimentSettings> settings =
-      ResolveRun(suite.experiment, algorithm.config, algorithm.algorithm, suite.seed, context);
-  if (!settings.ok()) return settings.status();
-  algorithm.settings = *std::move(settings);
+  RETURN_IF_ERROR(CheckSuiteOwnsKeys(algorithm.config, context.At("config")));
+  ASSIGN_OR_RETURN(algorithm.settings,
+                   ResolveRun(suite.experiment, algorithm.config, algorithm.algorithm, suite.seed, context));
   return algorithm;
 }
 
 absl::StatusOr<SuiteBaseline> ParseBaseline(const nlohmann::json& block, const Suite& suite, const Context& context) {
   if (!block.is_object()) return context.Error("expected a JSON object of MORL-PG settings");
-  if (absl::Status s = CheckKeys(block,
-                                 {"method", "weight_vectors", "episode_budget", "batch_episodes", "learning_rate",
-                                  "adam_beta1", "adam_beta2", "adam_epsilon", "discount", "hidden_sizes",
-                                  "activation"},
-                                 context);
-      !s.ok()) {
-    return s;
-  }
+  RETURN_IF_ERROR(CheckKeys(block,
+                            {"method", "weight_vectors", "episode_budget", "batch_episodes", "learning_rate",
+                             "adam_beta1", "adam_beta2", "adam_epsilon", "discount", "hidden_sizes", "activation"},
+                            context));
   if (block.contains("method") && block["method"] != baseline::kMorlPgName) {
     return context.Error(absl::StrCat("method = ", block["method"].dump(), ": expected \"morl-pg\""));
   }
@@ -168,23 +163,17 @@ absl::StatusOr<SuiteBaseline> ParseBaseline(const nlohmann::json& block, const S
   baseline::MorlPgSettings& morl_pg = result.morl_pg;
   const ExperimentSettings& comparison = suite.experiment_settings;
   const int64_t equal_cost = int64_t{comparison.evaluations} * comparison.episodes_per_evaluation;
-  absl::StatusOr<int64_t> weights = Integer(block, "weight_vectors", morl_pg.weight_vectors, 1, 10000, context);
-  if (!weights.ok()) return weights.status();
-  absl::StatusOr<int64_t> budget = Integer(block, "episode_budget", equal_cost, 1, int64_t{1} << 40, context);
-  if (!budget.ok()) return budget.status();
-  absl::StatusOr<int64_t> batch = Integer(block, "batch_episodes", morl_pg.batch_episodes, 1, 100000, context);
-  if (!batch.ok()) return batch.status();
-  morl_pg.weight_vectors = static_cast<int>(*weights);
-  morl_pg.episode_budget = *budget;
-  morl_pg.batch_episodes = static_cast<int>(*batch);
+  ASSIGN_OR_RETURN(const int64_t weights, Integer(block, "weight_vectors", morl_pg.weight_vectors, 1, 10000, context));
+  ASSIGN_OR_RETURN(morl_pg.episode_budget, Integer(block, "episode_budget", equal_cost, 1, int64_t{1} << 40, context));
+  ASSIGN_OR_RETURN(const int64_t batch, Integer(block, "batch_episodes", morl_pg.batch_episodes, 1, 100000, context));
+  morl_pg.weight_vectors = static_cast<int>(weights);
+  morl_pg.batch_episodes = static_cast<int>(batch);
   morl_pg.scoring_episodes = comparison.episodes_per_evaluation;
   baseline::AdamSettings& adam = morl_pg.reinforce.adam;
   for (auto [key, target] : {std::pair{"learning_rate", &adam.learning_rate}, std::pair{"adam_beta1", &adam.beta1},
                              std::pair{"adam_beta2", &adam.beta2}, std::pair{"adam_epsilon", &adam.epsilon},
                              std::pair{"discount", &morl_pg.reinforce.discount}}) {
-    absl::StatusOr<double> value = Number(block, key, *target, context);
-    if (!value.ok()) return value.status();
-    *target = *value;
+    ASSIGN_OR_RETURN(*target, Number(block, key, *target, context));
   }
   if (block.contains("hidden_sizes")) {
     const nlohmann::json& sizes = block["hidden_sizes"];
@@ -235,15 +224,10 @@ ExperimentSettings ForRun(const ExperimentSettings& settings, const Suite& suite
 
 absl::StatusOr<Suite> ParseSuite(std::string_view json, std::string_view source, std::string_view default_name) {
   const Context context{std::string(source)};
-  absl::StatusOr<nlohmann::json> parsed =
-      io::ParseJson(absl::string_view(json.data(), json.size()), absl::string_view(source.data(), source.size()));
-  if (!parsed.ok()) return parsed.status();
-  const nlohmann::json& document = *parsed;
+  ASSIGN_OR_RETURN(const nlohmann::json document, io::ParseJson(absl::string_view(json.data(), json.size()),
+                                                                 absl::string_view(source.data(), source.size())));
   if (!document.is_object()) return context.Error("expected a JSON object");
-  if (absl::Status s = CheckKeys(document, {"name", "seed", "runs", "algorithms", "experiment", "baseline"}, context);
-      !s.ok()) {
-    return s;
-  }
+  RETURN_IF_ERROR(CheckKeys(document, {"name", "seed", "runs", "algorithms", "experiment", "baseline"}, context));
   Suite suite;
   suite.name = std::string(default_name);
   if (document.contains("name")) {
@@ -256,21 +240,18 @@ absl::StatusOr<Suite> ParseSuite(std::string_view json, std::string_view source,
     }
     suite.seed = document["seed"].get<uint64_t>();
   }
-  absl::StatusOr<int64_t> runs = Integer(document, "runs", -1, 1, kMaxSuiteRuns, context);
-  if (!runs.ok()) return runs.status();
-  if (*runs < 0) return context.Error("runs: required (runs per algorithm, 1..1000)");
-  suite.runs = static_cast<int>(*runs);
+  ASSIGN_OR_RETURN(const int64_t runs, Integer(document, "runs", -1, 1, kMaxSuiteRuns, context));
+  if (runs < 0) return context.Error("runs: required (runs per algorithm, 1..1000)");
+  suite.runs = static_cast<int>(runs);
 
   suite.experiment = nlohmann::json::object();
   if (document.contains("experiment")) {
     if (!document["experiment"].is_object()) return context.Error("experiment: expected a JSON object");
     suite.experiment = document["experiment"];
   }
-  if (absl::Status s = CheckSuiteOwnsKeys(suite.experiment, context.At("experiment")); !s.ok()) return s;
-  absl::StatusOr<ExperimentSettings> experiment = ResolveRun(suite.experiment, nlohmann::json::object(),
-                                                             kDefaultAlgorithm, suite.seed, context.At("experiment"));
-  if (!experiment.ok()) return experiment.status();
-  suite.experiment_settings = *std::move(experiment);
+  RETURN_IF_ERROR(CheckSuiteOwnsKeys(suite.experiment, context.At("experiment")));
+  ASSIGN_OR_RETURN(suite.experiment_settings, ResolveRun(suite.experiment, nlohmann::json::object(), kDefaultAlgorithm,
+                                                         suite.seed, context.At("experiment")));
 
   if (!document.contains("algorithms") || !document["algorithms"].is_array() || document["algorithms"].empty()) {
     return context.Error("algorithms: expected a non-empty array");
@@ -278,17 +259,14 @@ absl::StatusOr<Suite> ParseSuite(std::string_view json, std::string_view source,
   std::set<std::string> names;
   for (size_t i = 0; i < document["algorithms"].size(); ++i) {
     const Context at = context.At(absl::StrCat("algorithms[", i, "]"));
-    absl::StatusOr<SuiteAlgorithm> algorithm = ParseAlgorithm(document["algorithms"][i], suite, at);
-    if (!algorithm.ok()) return algorithm.status();
-    if (!names.insert(algorithm->name).second) {
-      return at.Error(absl::StrCat("name \"", algorithm->name, "\" is used twice (runs/<name> must be unique)"));
+    ASSIGN_OR_RETURN(SuiteAlgorithm algorithm, ParseAlgorithm(document["algorithms"][i], suite, at));
+    if (!names.insert(algorithm.name).second) {
+      return at.Error(absl::StrCat("name \"", algorithm.name, "\" is used twice (runs/<name> must be unique)"));
     }
-    suite.algorithms.push_back(*std::move(algorithm));
+    suite.algorithms.push_back(std::move(algorithm));
   }
   if (document.contains("baseline") && !document["baseline"].is_null()) {
-    absl::StatusOr<SuiteBaseline> baseline = ParseBaseline(document["baseline"], suite, context.At("baseline"));
-    if (!baseline.ok()) return baseline.status();
-    suite.baseline = *std::move(baseline);
+    ASSIGN_OR_RETURN(suite.baseline, ParseBaseline(document["baseline"], suite, context.At("baseline")));
   }
   return suite;
 }
@@ -306,24 +284,24 @@ absl::StatusOr<Suite> LoadSuite(const std::string& spec) {
     return absl::InvalidArgumentError(
         absl::StrCat("--suite ", spec, ": neither a built-in suite (paper, smoke, large) nor an existing file"));
   }
-  absl::StatusOr<std::string> text = io::ReadFile(spec);
-  if (!text.ok()) return text.status();
-  return ParseSuite(*text, spec, std::filesystem::path(spec).stem().string());
+  ASSIGN_OR_RETURN(const std::string text, io::ReadFile(spec));
+  return ParseSuite(text, spec, std::filesystem::path(spec).stem().string());
 }
 
-nlohmann::ordered_json ResolvedSuiteJson(const Suite& suite) {
+absl::StatusOr<nlohmann::ordered_json> ResolvedSuiteJson(const Suite& suite) {
   nlohmann::ordered_json algorithms = nlohmann::ordered_json::array();
   for (const SuiteAlgorithm& algorithm : suite.algorithms) {
-    algorithms.push_back({{"name", algorithm.name},
-                          {"algorithm", algorithm.algorithm},
-                          {"config", WithoutSuiteKeys(ConfigToJson(ResolvedConfig(algorithm.settings)))}});
+    ASSIGN_OR_RETURN(const nlohmann::json config, ResolvedConfigJson(algorithm.settings));
+    algorithms.push_back(
+        {{"name", algorithm.name}, {"algorithm", algorithm.algorithm}, {"config", WithoutSuiteKeys(config)}});
   }
+  ASSIGN_OR_RETURN(const nlohmann::json experiment, ResolvedConfigJson(suite.experiment_settings));
   nlohmann::ordered_json document = {
       {"name", suite.name},
       {"seed", suite.seed},
       {"runs", suite.runs},
       {"algorithms", algorithms},
-      {"experiment", WithoutSuiteKeys(ConfigToJson(ResolvedConfig(suite.experiment_settings)))},
+      {"experiment", WithoutSuiteKeys(experiment)},
   };
   if (suite.baseline) {
     nlohmann::ordered_json block = {{"method", baseline::kMorlPgName}};

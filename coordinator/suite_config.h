@@ -90,6 +90,6 @@ absl::StatusOr<Suite> LoadSuite(const std::string& spec);
 // The resolved suite as a suite file (DIR/suite.json): every key explicit,
 // "experiment" fully resolved, each algorithm's "config" its full resolved
 // config; parsing it gives the same suite.
-nlohmann::ordered_json ResolvedSuiteJson(const Suite& suite);
+absl::StatusOr<nlohmann::ordered_json> ResolvedSuiteJson(const Suite& suite);
 
 }  // namespace neuroaction::coordinator

@@ -26,4 +26,5 @@ add_library(neuroaction_moea
 neuroaction_strict(neuroaction_moea)
 target_include_directories(neuroaction_moea PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(neuroaction_moea
-  PUBLIC Eigen3::Eigen absl::status absl::statusor absl::strings neuroaction_proto_messages neuroaction_metrics neuroaction_random)
+  PUBLIC Eigen3::Eigen absl::status absl::statusor absl::strings neuroaction_proto_messages neuroaction_metrics neuroaction_random
+  PRIVATE neuroaction_status)

@@ -10,6 +10,7 @@
 #include "common/moea/nsga2.h"
 #include "common/moea/nsga3.h"
 #include "common/moea/reference_directions.h"
+#include "common/status/status_macros.h"
 #include "google/protobuf/descriptor.h"
 #include "google/protobuf/message.h"
 
@@ -43,9 +44,8 @@ void ApplyNeighbourhood(const AlgorithmParameters& overrides, Params& params) {
 // Every algorithm follows the <Name>Params{setup, ...} / <Name>::Create convention.
 template <typename AlgorithmType, typename Params>
 absl::StatusOr<std::unique_ptr<Algorithm>> Create(const Params& params) {
-  absl::StatusOr<std::unique_ptr<AlgorithmType>> algorithm = AlgorithmType::Create(params);
-  if (!algorithm.ok()) return algorithm.status();
-  return std::unique_ptr<Algorithm>(*std::move(algorithm));
+  ASSIGN_OR_RETURN(std::unique_ptr<AlgorithmType> algorithm, AlgorithmType::Create(params));
+  return std::unique_ptr<Algorithm>(std::move(algorithm));
 }
 
 absl::StatusOr<std::unique_ptr<Algorithm>> BuildNsga2(const AlgorithmSetup& setup,
@@ -60,12 +60,11 @@ absl::StatusOr<std::unique_ptr<Algorithm>> BuildNsga2(const AlgorithmSetup& setu
 // reference points as PlatEMO does.
 absl::StatusOr<std::unique_ptr<Algorithm>> BuildNsga3(const AlgorithmSetup& setup,
                                                       const AlgorithmParameters& overrides) {
-  absl::StatusOr<Eigen::MatrixXd> directions = UniformDirections(setup.population_size, setup.num_objectives);
-  if (!directions.ok()) return directions.status();
+  ASSIGN_OR_RETURN(Eigen::MatrixXd directions, UniformDirections(setup.population_size, setup.num_objectives));
   Nsga3Params params;
   params.setup = setup;
-  params.setup.population_size = static_cast<int>(directions->rows());
-  params.reference_directions = *std::move(directions);
+  params.setup.population_size = static_cast<int>(directions.rows());
+  params.reference_directions = std::move(directions);
   ApplyVariation(overrides, params);
   return Create<Nsga3>(params);
 }
@@ -187,20 +186,19 @@ std::vector<std::string> AlgorithmsTaking(absl::string_view parameter) {
 
 absl::StatusOr<int> PopulationFor(const AlgorithmEntry& algorithm, int requested, int num_objectives) {
   if (!algorithm.population_from_reference_set) return requested;
-  absl::StatusOr<Eigen::MatrixXd> directions = UniformDirections(requested, num_objectives);
-  if (!directions.ok()) return directions.status();
-  return static_cast<int>(directions->rows());
+  ASSIGN_OR_RETURN(const Eigen::MatrixXd directions, UniformDirections(requested, num_objectives));
+  return static_cast<int>(directions.rows());
 }
 
 absl::StatusOr<std::unique_ptr<Algorithm>> MakeAlgorithm(absl::string_view name, const AlgorithmSetup& setup,
                                                          const AlgorithmParameters& overrides) {
-  if (absl::Status s = ValidateSetup(setup); !s.ok()) return s;
+  RETURN_IF_ERROR(ValidateSetup(setup));
   const Registration* registration = FindRegistration(name);
   if (registration == nullptr) {
     return absl::InvalidArgumentError(
         absl::StrCat("unknown algorithm '", name, "', expected one of ", absl::StrJoin(AlgorithmNames(), ", ")));
   }
-  if (absl::Status s = CheckOverridesApply(registration->entry, overrides); !s.ok()) return s;
+  RETURN_IF_ERROR(CheckOverridesApply(registration->entry, overrides));
   return registration->build(setup, overrides);
 }
 

@@ -120,11 +120,12 @@ TEST(ExperimentConfigTest, ResolvedConfigResolvesToItself) {
                                      "policy": {"hidden_sizes": [8, 8, 8]},
                                      "algorithm_parameters": {"hype_samples": 500}})"}) {
     const ExperimentSettings first = Resolve(json).value();
-    const nlohmann::json written = ConfigToJson(ResolvedConfig(first));
+    const nlohmann::json written = ResolvedConfigJson(first).value();
     EXPECT_TRUE(written["seed"].is_number_unsigned()) << written.dump();
     absl::StatusOr<ExperimentSettings> again = Resolve(written.dump());
     ASSERT_TRUE(again.ok()) << again.status() << "\n" << written.dump();
-    EXPECT_EQ(ConfigToJson(ResolvedConfig(*again)), written);
+    EXPECT_EQ(ResolvedConfigJson(*again).value(), written);
+    EXPECT_EQ(ConfigToJson(ResolvedConfig(*again).value()).value(), written);
     EXPECT_EQ(problem::ProblemSpecToJson(again->problem), problem::ProblemSpecToJson(first.problem));
     EXPECT_EQ(again->seed, first.seed);
   }

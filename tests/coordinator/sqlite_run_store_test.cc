@@ -163,7 +163,7 @@ TEST_F(SqliteRunStoreTest, CreateRecordsTheExperimentAndRefusesToOverwriteARun) 
 TEST_F(SqliteRunStoreTest, OpenGivesBackTheExperimentItWasCreatedFor) {
   ASSERT_NE(Create(/*episodes=*/true), nullptr);
   std::unique_ptr<SqliteRunStore> opened = SqliteRunStore::Open(path_).value();
-  EXPECT_EQ(ConfigToJson(ResolvedConfig(opened->settings())), ConfigToJson(ResolvedConfig(settings_)));
+  EXPECT_EQ(ResolvedConfigJson(opened->settings()).value(), ResolvedConfigJson(settings_).value());
   EXPECT_EQ(opened->settings().seed, kSeed);
   EXPECT_TRUE(opened->records_episodes());
   EXPECT_EQ(opened->committed_generation(), 0);

@@ -64,9 +64,9 @@ TEST(SuiteConfig, AlgorithmConfigsArePatchesOverTheExperiment) {
 TEST(SuiteConfig, TheResolvedSuiteParsesToItself) {
   for (const char* name : {"paper", "smoke"}) {
     const Suite suite = LoadSuite(name).value();
-    const nlohmann::ordered_json resolved = ResolvedSuiteJson(suite);
+    const nlohmann::ordered_json resolved = ResolvedSuiteJson(suite).value();
     const Suite again = ParseSuite(resolved.dump(), "suite.json", "x").value();
-    EXPECT_EQ(ResolvedSuiteJson(again), resolved) << name;
+    EXPECT_EQ(ResolvedSuiteJson(again).value(), resolved) << name;
     EXPECT_EQ(again.name, name);
   }
 }

@@ -58,7 +58,7 @@ TEST(ObjectiveSetConfig, NamesReferencePointsAndErrors) {
             std::string::npos)
       << short_reference.status();
   // The paper's resolved config does not name the set, so stored paper runs stay valid.
-  EXPECT_FALSE(ResolvedConfig(Settings("{}")).has_objective_set());
+  EXPECT_FALSE(ResolvedConfig(Settings("{}")).value().has_objective_set());
 }
 
 struct SetCase {
