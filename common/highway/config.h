@@ -16,6 +16,18 @@ enum class Feature { kPresence, kX, kY, kVx, kVy, kHeading, kCosH, kSinH, kCosD,
 std::optional<Feature> FeatureFromName(const std::string& name);
 const char* FeatureName(Feature feature);
 
+// Bounds that keep an episode finite and an Env small (highway-env itself
+// has none: "duration": 1e9 would run for ever, an observation of a million
+// rows would exhaust memory). docs/inputs.md lists them with every key.
+inline constexpr int kMaxSimulationFrequency = 1000;  // Hz; policy_frequency divides it
+inline constexpr double kMaxDuration = 3600;          // seconds of env.time per episode
+inline constexpr int kMaxLanesCount = 100;
+inline constexpr int kMaxVehiclesCount = 1000;        // other vehicles on the road
+inline constexpr int kMaxObservedVehicles = 1000;     // rows of the observation
+inline constexpr int kMaxFeatures = 64;               // columns of the observation
+inline constexpr int kMaxTargetSpeeds = 100;
+inline constexpr double kMaxSpacing = 100;            // ego_spacing and vehicles_density
+
 struct FeatureRange {
   double low = 0;
   double high = 0;
