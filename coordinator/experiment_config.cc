@@ -1,19 +1,23 @@
 #include "coordinator/experiment_config.h"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
 #include "common/highway/config.h"
 #include "common/io/excerpt.h"
 #include "common/io/file.h"
+#include "common/io/memory_limit.h"
 #include "common/io/json_reader.h"
 #include "common/metrics/number_format.h"
 #include "common/moea/algorithm_registry.h"
+#include "common/moea/memory_estimate.h"
 #include "common/policy/architecture.h"
 #include "common/problem/objectives.h"
 #include "common/scenario/config_json.h"
@@ -30,6 +34,7 @@ using neuroaction::proto::ExperimentConfig;
 constexpr int kMaxPopulation = 100000;
 constexpr int kMaxEpisodes = 10000;
 constexpr int kMaxTestSeeds = 100000;
+constexpr int kMaxHiddenLayers = 16;
 
 // protobuf's description names the field and may quote the bad value whole;
 // it is cut to a readable length.
@@ -100,8 +105,9 @@ absl::Status CheckAlgorithmParameters(const AlgorithmParameters& p, const moea::
                       "an integer >= 0 (0 = unlimited)");
   }
   RETURN_IF_ERROR(CheckApplies("hype_samples", p.has_hype_samples(), algorithm));
-  if (p.has_hype_samples() && p.hype_samples() < 1) {
-    return FieldError(prefix + "hype_samples", absl::StrCat(p.hype_samples()), "an integer >= 1");
+  // Every environmental selection draws this many points: bounded so that a generation ends.
+  if (p.has_hype_samples() && (p.hype_samples() < 1 || p.hype_samples() > 10'000'000)) {
+    return FieldError(prefix + "hype_samples", absl::StrCat(p.hype_samples()), "an integer in [1, 10000000]");
   }
   return absl::OkStatus();
 }
@@ -140,18 +146,18 @@ absl::Status ResolveBudget(const ExperimentConfig& config, ExperimentSettings& s
 
 absl::StatusOr<highway::EnvConfig> ResolveEnv(const ExperimentConfig& config, std::string& preset) {
   preset = config.has_env_preset() ? config.env_preset() : kDefaultEnvPreset;
-  const std::optional<highway::EnvConfig> base = highway::PresetConfig(preset);
-  if (!base) {
+  const random::Result<highway::EnvConfig> base = highway::PresetConfig(preset);
+  if (!base.ok()) {
     return FieldError("env_preset", Quoted(preset), "highway-v0 or highway-fast-v0");
   }
-  if (!config.has_env_config()) return *base;
+  if (!config.has_env_config()) return base.value();
   std::string text;
   if (google::protobuf::util::Status s = google::protobuf::util::MessageToJsonString(config.env_config(), &text);
       !s.ok()) {
     return absl::InvalidArgumentError(absl::StrCat("config field env_config: ", ProtobufMessage(s)));
   }
   ASSIGN_OR_RETURN(const nlohmann::json dict, io::ParseJson(text, "config field env_config"));
-  absl::StatusOr<highway::EnvConfig> env = scenario::ParseEnvConfig(dict, *base);
+  absl::StatusOr<highway::EnvConfig> env = scenario::ParseEnvConfig(dict, base.value());
   if (!env.ok()) return absl::InvalidArgumentError(absl::StrCat("config field env_config: ", env.status().message()));
   return env;
 }
@@ -161,6 +167,10 @@ absl::StatusOr<policy::PolicyArchitecture> ResolveArchitecture(const neuroaction
                                                                const highway::EnvConfig& env) {
   std::vector<int> hidden_sizes(config.hidden_sizes().begin(), config.hidden_sizes().end());
   if (hidden_sizes.empty()) hidden_sizes = policy::PolicyArchitecture{}.hidden_sizes;
+  if (hidden_sizes.size() > static_cast<size_t>(kMaxHiddenLayers)) {
+    return FieldError("policy.hidden_sizes", absl::StrCat(hidden_sizes.size(), " layers"),
+                      absl::StrCat("at most ", kMaxHiddenLayers, " hidden layers"));
+  }
   for (size_t i = 0; i < hidden_sizes.size(); ++i) {
     if (hidden_sizes[i] < 1 || hidden_sizes[i] > 4096) {
       return FieldError(absl::StrCat("policy.hidden_sizes[", i, "]"), absl::StrCat(hidden_sizes[i]),
@@ -230,7 +240,9 @@ absl::StatusOr<ExperimentConfig> LoadExperimentConfig(const std::string& path) {
   return ParseExperimentConfig(*text, path);
 }
 
-absl::StatusOr<ExperimentSettings> ResolveExperimentConfig(const ExperimentConfig& config) {
+namespace {
+
+absl::StatusOr<ExperimentSettings> ResolveFields(const ExperimentConfig& config) {
   ExperimentSettings settings;
   RETURN_IF_ERROR(ResolveAlgorithm(config, settings));
   RETURN_IF_ERROR(ResolveBudget(config, settings));
@@ -268,6 +280,60 @@ absl::StatusOr<ExperimentSettings> ResolveExperimentConfig(const ExperimentConfi
   }
   RETURN_IF_ERROR(problem::ValidateProblemSpec(settings.problem));
   return settings;
+}
+
+// FieldError's "config field <field> = " becomes "--<field>=" for a value a
+// flag gave.
+absl::Status NameFlags(const absl::Status& status, const ExperimentOverrides& overrides) {
+  const std::pair<const char*, bool> flags[] = {{"algorithm", overrides.algorithm.has_value()},
+                                                {"evaluations", overrides.evaluations.has_value()},
+                                                {"population", overrides.population.has_value()}};
+  for (const auto& [field, given] : flags) {
+    const std::string prefix = absl::StrCat("config field ", field, " = ");
+    if (given && absl::StartsWith(status.message(), prefix)) {
+      return absl::Status(status.code(), absl::StrCat("--", field, "=", status.message().substr(prefix.size())));
+    }
+  }
+  return status;
+}
+
+}  // namespace
+
+absl::StatusOr<ExperimentSettings> ResolveExperimentConfig(const ExperimentConfig& config,
+                                                           const ExperimentOverrides& overrides) {
+  ExperimentConfig merged = config;
+  if (overrides.algorithm) merged.set_algorithm(*overrides.algorithm);
+  if (overrides.seed) merged.set_seed(*overrides.seed);
+  if (overrides.evaluations) merged.set_evaluations(*overrides.evaluations);
+  if (overrides.population) merged.set_population(*overrides.population);
+  absl::StatusOr<ExperimentSettings> settings = ResolveFields(merged);
+  if (!settings.ok()) return NameFlags(settings.status(), overrides);
+  return settings;
+}
+
+absl::Status CheckRunMemory(const ExperimentSettings& settings, int threads, const std::string& population_name) {
+  const policy::PolicyArchitecture& architecture = settings.problem.architecture;
+  const int64_t dimension = policy::ParameterCount(architecture);
+  const moea::MemoryEstimate algorithm =
+      moea::PopulationRunMemory(settings.population, dimension, problem::kObjectiveCount);
+  // The batch handed to the evaluator and the saved algorithm state (its
+  // protobuf and serialised bytes): three more population matrices.
+  const double loop = 3.0 * settings.population * static_cast<double>(dimension) * 8;
+  // Per thread: the decoded float32 policy, its widest activations, an Env
+  // (vehicles and observation).
+  int widest = architecture.observation_size;
+  for (int width : architecture.hidden_sizes) widest = std::max(widest, width);
+  const highway::EnvConfig& env = settings.problem.env;
+  const double per_thread = static_cast<double>(dimension) * 4 + 2.0 * widest * 4 +
+                            (env.vehicles_count + 1) * 512.0 + static_cast<double>(architecture.observation_size) * 4;
+  const double threads_bytes = threads * per_thread;
+  return io::CheckMemoryEstimate(
+      absl::StrCat(population_name, " ", settings.population, " x dimension ", dimension, " (policy ",
+                   policy::DescribeArchitecture(architecture), ") on ", threads, threads == 1 ? " thread" : " threads"),
+      algorithm.bytes + loop + threads_bytes,
+      absl::StrCat(algorithm.breakdown, "; the loop's batch and saved state: 3 x ", settings.population, " x ",
+                   dimension, " x 8 bytes = ", io::FormatBytes(loop), "; ", threads, " x (policy, activations, Env) = ",
+                   io::FormatBytes(threads_bytes)));
 }
 
 absl::StatusOr<ExperimentConfig> ResolvedConfig(const ExperimentSettings& settings) {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -54,9 +55,33 @@ absl::StatusOr<neuroaction::proto::ExperimentConfig> ParseExperimentConfig(std::
 // ParseExperimentConfig of a file's contents.
 absl::StatusOr<neuroaction::proto::ExperimentConfig> LoadExperimentConfig(const std::string& path);
 
+// Values given on the command line, replacing the config's; an error about
+// one of them names the flag (--population), not the config field.
+struct ExperimentOverrides {
+  std::optional<std::string> algorithm;
+  std::optional<uint64_t> seed;
+  std::optional<int> evaluations;
+  std::optional<int> population;
+};
+
 // Defaults filled in and every field checked; InvalidArgument naming the
-// first bad field (e.g. "population = 0: expected an integer in [2, 100000]").
-absl::StatusOr<ExperimentSettings> ResolveExperimentConfig(const neuroaction::proto::ExperimentConfig& config);
+// first bad field (e.g. "config field population = 0: expected an integer in
+// [2, 100000]", or "--population=0: ..." when the flag gave it). What runs
+// the settings checks their memory first (CheckRunMemory); reading a past
+// run's config does not.
+absl::StatusOr<ExperimentSettings> ResolveExperimentConfig(const neuroaction::proto::ExperimentConfig& config,
+                                                           const ExperimentOverrides& overrides = {});
+
+// The run's peak memory, estimated before anything is allocated: the
+// algorithm's population matrices and non-dominated sort
+// (moea::PopulationRunMemory over the policy's dimension), the loop's copies
+// of the population (the batch sent for evaluation, the saved algorithm
+// state), and per evaluation thread a decoded policy with its activations and
+// an Env. InvalidArgument with the figure, its terms and the limit when it
+// exceeds io::MemoryLimitBytes(); `population_name` is how the message names
+// the population ("population", or "--population" when the flag set it).
+absl::Status CheckRunMemory(const ExperimentSettings& settings, int threads,
+                            const std::string& population_name = "population");
 
 // The config with every field set to its resolved value (env_config is the
 // full highway-env dict of the env), so that resolving it again gives the

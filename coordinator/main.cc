@@ -96,11 +96,10 @@ absl::StatusOr<coordinator::ExperimentSettings> NewExperiment() {
     if (!loaded.ok()) return loaded.status();
     config = *std::move(loaded);
   }
-  if (auto v = absl::GetFlag(FLAGS_algorithm)) config.set_algorithm(*v);
-  if (auto v = absl::GetFlag(FLAGS_seed)) config.set_seed(*v);
-  if (auto v = absl::GetFlag(FLAGS_evaluations)) config.set_evaluations(*v);
-  if (auto v = absl::GetFlag(FLAGS_population)) config.set_population(*v);
-  return coordinator::ResolveExperimentConfig(config);
+  // An error about an overridden value names the flag.
+  return coordinator::ResolveExperimentConfig(
+      config, coordinator::ExperimentOverrides{absl::GetFlag(FLAGS_algorithm), absl::GetFlag(FLAGS_seed),
+                                               absl::GetFlag(FLAGS_evaluations), absl::GetFlag(FLAGS_population)});
 }
 
 // The run directory: a new run of --config and the overrides in --out, or
@@ -121,6 +120,16 @@ absl::StatusOr<coordinator::PreparedRun> PrepareRun() {
   if (out.empty()) return absl::InvalidArgumentError("--out is required (the output directory), or --resume DIR");
   absl::StatusOr<coordinator::ExperimentSettings> settings = NewExperiment();
   if (!settings.ok()) return settings.status();
+  // Before the directory is made: a run that cannot fit is refused with its figure.
+  const int local_workers = absl::GetFlag(FLAGS_local_workers);
+  const int threads = !absl::GetFlag(FLAGS_workers).empty()         ? 1
+                      : local_workers > 0 && local_workers <= 1024 ? local_workers
+                                                                   : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (absl::Status s = coordinator::CheckRunMemory(*settings, threads,
+                                                   absl::GetFlag(FLAGS_population) ? "--population" : "population");
+      !s.ok()) {
+    return s;
+  }
   return coordinator::PrepareNewRun(
       out, *settings,
       {.overwrite = absl::GetFlag(FLAGS_overwrite), .store = {.record_episodes = absl::GetFlag(FLAGS_record_episodes)}});

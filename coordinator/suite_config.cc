@@ -106,6 +106,7 @@ absl::StatusOr<ExperimentSettings> ResolveRun(const nlohmann::json& base, const 
   if (!config.ok()) return context.Error(config.status().message());
   absl::StatusOr<ExperimentSettings> settings = ResolveExperimentConfig(*config);
   if (!settings.ok()) return context.Error(settings.status().message());
+  if (absl::Status s = CheckRunMemory(*settings, /*threads=*/1); !s.ok()) return context.Error(s.message());
   return settings;
 }
 

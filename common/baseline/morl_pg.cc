@@ -104,7 +104,10 @@ MorlPgTrainer::MorlPgTrainer(const problem::ProblemSpec& spec, const MorlPgSetti
       budget_(budget),
       learners_(std::move(learners)),
       pool_(std::min(threads, budget.policies)) {
-  for (int t = 0; t < pool_.size(); ++t) envs_.push_back(std::make_unique<highway::Env>(spec_.env));
+  // Create validated the spec, so every Env can be made.
+  for (int t = 0; t < pool_.size(); ++t) {
+    envs_.push_back(std::make_unique<highway::Env>(highway::Env::Create(spec_.env).value()));
+  }
 }
 
 absl::StatusOr<MorlPgUpdate> MorlPgTrainer::RunUpdate() {

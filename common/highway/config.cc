@@ -57,22 +57,10 @@ const char* FeatureName(Feature feature) {
   return "?";
 }
 
-std::optional<EnvConfig> PresetConfig(const std::string& name) {
-  EnvConfig config;
-  if (name == "highway-v0") return config;
-  if (name == "highway-fast-v0") {
-    config.simulation_frequency = 5;
-    config.lanes_count = 3;
-    config.vehicles_count = 20;
-    config.duration = 30;
-    config.ego_spacing = 1.5;
-    config.other_vehicles_check_collisions = false;
-    return config;
-  }
-  return std::nullopt;
-}
+namespace {
 
-std::string ValidateConfig(const EnvConfig& config) {
+// The first rule `config` breaks, or empty.
+std::string FirstConfigError(const EnvConfig& config) {
   if (config.simulation_frequency < 1 || config.simulation_frequency > kMaxSimulationFrequency) {
     return Describe("simulation_frequency", config.simulation_frequency, IntegerIn(1, kMaxSimulationFrequency, " (Hz)"));
   }
@@ -155,6 +143,29 @@ std::string ValidateConfig(const EnvConfig& config) {
     return "action.target_speeds: first and last speed are equal: expected an increasing list";
   }
   return {};
+}
+
+}  // namespace
+
+random::Result<EnvConfig> PresetConfig(const std::string& name) {
+  EnvConfig config;
+  if (name == "highway-v0") return config;
+  if (name == "highway-fast-v0") {
+    config.simulation_frequency = 5;
+    config.lanes_count = 3;
+    config.vehicles_count = 20;
+    config.duration = 30;
+    config.ego_spacing = 1.5;
+    config.other_vehicles_check_collisions = false;
+    return config;
+  }
+  return random::Result<EnvConfig>::Error("unknown preset '" + name + "': expected highway-v0 or highway-fast-v0");
+}
+
+random::Result<void> ValidateConfig(const EnvConfig& config) {
+  std::string error = FirstConfigError(config);
+  if (error.empty()) return {};
+  return random::Result<void>::Error(std::move(error));
 }
 
 }  // namespace neuroaction::highway

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "common/random/result.h"
+
 namespace neuroaction::highway {
 
 // Columns of the Kinematics observation (highway-env feature names).
@@ -78,11 +80,13 @@ struct EnvConfig {
   int FramesPerPolicyStep() const { return simulation_frequency / policy_frequency; }
 };
 
-// "highway-v0" or "highway-fast-v0"; nullopt for an unknown name.
-std::optional<EnvConfig> PresetConfig(const std::string& name);
+// "highway-v0" or "highway-fast-v0"; an error naming the preset otherwise.
+random::Result<EnvConfig> PresetConfig(const std::string& name);
 
-// Empty when the configuration is usable, else a message naming the first bad
-// field, its value and what is expected.
-std::string ValidateConfig(const EnvConfig& config);
+// Ok when the configuration is usable (within the bounds above and its keys
+// consistent), else an error naming the first bad field, its value and what
+// is expected, e.g. "duration = 1e+09: expected a number of seconds in
+// (0, 3600]".
+random::Result<void> ValidateConfig(const EnvConfig& config);
 
 }  // namespace neuroaction::highway

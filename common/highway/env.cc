@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 
 #include "common/highway/collision.h"
@@ -33,10 +35,16 @@ double SpawnOffset(double spacing, double speed, int lanes_count) {
 
 }  // namespace
 
+random::Result<Env> Env::Create(EnvConfig config) {
+  if (random::Result<void> valid = ValidateConfig(config); !valid.ok()) {
+    return random::Result<Env>::Error(valid.error());
+  }
+  return Env(std::move(config));
+}
+
 Env::Env(EnvConfig config)
     : config_(std::move(config)),
-      error_(ValidateConfig(config_)),
-      road_(error_.empty() ? config_.lanes_count : 1),
+      road_(config_.lanes_count),
       actions_(MetaActions(config_.action)),
       observer_(config_.observation, road_.lanes_count()) {
   const int vehicles = config_.vehicles_count + 1;
@@ -66,7 +74,6 @@ Vehicle Env::SpawnOnLane(int lane_id, double x0, double speed) const {
 }
 
 std::span<const float> Env::Reset(uint64_t seed) {
-  if (!error_.empty()) return observation_;
   random::NumpyGenerator rng = random::NumpyGenerator::FromSeed(seed);
   const int lanes = road_.lanes_count();
   Scene scene;
@@ -113,7 +120,6 @@ std::span<const float> Env::Reset(uint64_t seed) {
 
 std::span<const float> Env::LoadScene(Scene scene) {
   scene_ = std::move(scene);
-  if (!error_.empty()) return observation_;
   RefreshDerived();
   Observe();
   return observation_;
@@ -198,11 +204,16 @@ void Env::SimulateSubstep(bool apply_meta_action, MetaAction meta_action) {
   HandleAllCollisions(vehicles, order_, order_x_, max_speed, dt, collision_scratch_);
 }
 
+random::Result<void> Env::CheckAction(int action) const {
+  if (action >= 0 && action < num_actions()) return {};
+  return random::Result<void>::Error("action " + std::to_string(action) + " is out of range: expected 0.." +
+                                     std::to_string(num_actions() - 1));
+}
+
 const StepResult& Env::Step(int action) {
-  if (!error_.empty()) return result_;
   if (action < 0 || action >= num_actions()) {
-    error_ = "action " + std::to_string(action) + " is out of range: expected 0.." + std::to_string(num_actions() - 1);
-    return result_;
+    std::fprintf(stderr, "neuroaction::highway::Env::Step: %s\n", CheckAction(action).error().c_str());
+    std::abort();
   }
   scene_.time += 1.0 / config_.policy_frequency;
   const int frames = config_.FramesPerPolicyStep();

@@ -18,6 +18,7 @@
 #include "common/highway/observation.h"
 #include "common/highway/road.h"
 #include "common/highway/scene.h"
+#include "common/random/result.h"
 
 namespace neuroaction::highway {
 
@@ -42,11 +43,10 @@ struct StepResult {
 
 class Env {
  public:
-  // Precondition: ValidateConfig(config) is empty (checked; an invalid config
-  // yields an Env whose error() is set and that refuses to run).
-  explicit Env(EnvConfig config);
+  // An Env for `config`, or the error of ValidateConfig(config): there is no
+  // half-built Env.
+  static random::Result<Env> Create(EnvConfig config);
 
-  const std::string& error() const { return error_; }
   const EnvConfig& config() const { return config_; }
   const Road& road() const { return road_; }
   const Scene& scene() const { return scene_; }
@@ -63,9 +63,14 @@ class Env {
   // fields (lanes, cached trigonometry) are recomputed from the state.
   std::span<const float> LoadScene(Scene scene);
 
+  // Ok for an action in 0..num_actions()-1, else an error naming it and the
+  // range (for actions that come from outside: a file, a flag).
+  random::Result<void> CheckAction(int action) const;
+
   // One policy step: the meta-action at the first sub-step, then
   // simulation_frequency / policy_frequency sub-steps of Road.act + Road.step.
-  // An action outside 0..num_actions()-1 sets error() and changes nothing.
+  // Precondition: CheckAction(action).ok(); an action outside the range is a
+  // programming error and aborts with CheckAction's message.
   const StepResult& Step(int action);
 
   // Per-sub-step callback for debugging the integrator (nullptr to disable).
@@ -84,6 +89,9 @@ class Env {
   std::span<const float> observation() const { return observation_; }
 
  private:
+  // Precondition: ValidateConfig(config).ok().
+  explicit Env(EnvConfig config);
+
   Vehicle SpawnOnLane(int lane_id, double x0, double speed) const;
   void RefreshDerived();
   void SortOrder();
@@ -91,7 +99,6 @@ class Env {
   void Observe();
 
   EnvConfig config_;
-  std::string error_;
   Road road_;
   Scene scene_;
   std::vector<MetaAction> actions_;

@@ -96,7 +96,7 @@ absl::StatusOr<std::string> Inflate(const std::string& path, const std::string& 
     stream.avail_out = sizeof buffer;
     const int code = inflate(&stream, Z_NO_FLUSH);
     if (code != Z_OK && code != Z_STREAM_END && code != Z_BUF_ERROR) {
-      status = absl::DataLossError(absl::StrCat("corrupt gzip file '", path, "': ",
+      status = absl::InvalidArgumentError(absl::StrCat("corrupt gzip file '", path, "': ",
                                                 stream.msg != nullptr ? stream.msg : "invalid data"));
       break;
     }
@@ -112,7 +112,7 @@ absl::StatusOr<std::string> Inflate(const std::string& path, const std::string& 
       continue;
     }
     if (code == Z_BUF_ERROR || (stream.avail_in == 0 && stream.avail_out != 0)) {
-      status = absl::DataLossError(absl::StrCat("truncated gzip file '", path, "'"));
+      status = absl::InvalidArgumentError(absl::StrCat("truncated gzip file '", path, "'"));
       break;
     }
   }

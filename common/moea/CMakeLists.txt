@@ -9,6 +9,7 @@ add_library(neuroaction_moea
   hype.cc
   hype_fitness.cc
   hyperplane_normalization.cc
+  memory_estimate.cc
   moead.cc
   moead_decomposition.cc
   moeadd.cc
@@ -27,4 +28,4 @@ neuroaction_strict(neuroaction_moea)
 target_include_directories(neuroaction_moea PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(neuroaction_moea
   PUBLIC Eigen3::Eigen absl::status absl::statusor absl::strings neuroaction_proto_messages neuroaction_metrics neuroaction_random
-  PRIVATE neuroaction_status)
+  PRIVATE neuroaction_status neuroaction_io)

@@ -13,11 +13,10 @@ namespace neuroaction::problem {
 absl::StatusOr<policy::PolicyArchitecture> ArchitectureFor(const highway::EnvConfig& env,
                                                            std::vector<int> hidden_sizes,
                                                            policy::Activation activation) {
-  if (std::string error = highway::ValidateConfig(env); !error.empty()) {
-    return absl::InvalidArgumentError(absl::StrCat("env config: ", error));
-  }
   // The simulator is the authority on its observation shape and action set.
-  const highway::Env probe(env);
+  const random::Result<highway::Env> created = highway::Env::Create(env);
+  if (!created.ok()) return absl::InvalidArgumentError(absl::StrCat("env config: ", created.error()));
+  const highway::Env& probe = created.value();
   policy::PolicyArchitecture architecture;
   architecture.observation_size = probe.observation_rows() * probe.observation_columns();
   architecture.hidden_sizes = std::move(hidden_sizes);

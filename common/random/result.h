@@ -1,6 +1,8 @@
 // A value or an error message. The random layer may depend on the standard
 // library only (the simulator links it), so it cannot return absl::StatusOr;
-// callers at module boundaries convert the message into an absl::Status.
+// the simulator (common/highway) uses it for the same reason, and callers at
+// module boundaries (scenario, problem, render, baseline) convert the message
+// into an absl::Status.
 #pragma once
 
 #include <cstdio>
@@ -23,12 +25,17 @@ class Result {
 
   // Precondition: ok(). Reading the value of an error is a programming error;
   // it aborts with the message instead of returning garbage.
-  const T& value() const {
-    if (!ok()) {
-      std::fprintf(stderr, "neuroaction::random::Result::value() on error: %s\n", error().c_str());
-      std::abort();
-    }
+  const T& value() const& {
+    CheckOk();
     return std::get<T>(content_);
+  }
+  T& value() & {
+    CheckOk();
+    return std::get<T>(content_);
+  }
+  T&& value() && {
+    CheckOk();
+    return std::get<T>(std::move(content_));
   }
 
   // Empty when ok().
@@ -43,7 +50,36 @@ class Result {
   };
   explicit Result(ErrorTag error) : content_(std::move(error)) {}
 
+  void CheckOk() const {
+    if (!ok()) {
+      std::fprintf(stderr, "neuroaction::random::Result::value() on error: %s\n", error().c_str());
+      std::abort();
+    }
+  }
+
   std::variant<T, ErrorTag> content_;
+};
+
+// Success without a value, or an error message: Result<void>{} is success.
+template <>
+class Result<void> {
+ public:
+  Result() = default;
+
+  static Result Error(std::string message) {
+    Result result;
+    result.error_ = std::move(message);
+    result.ok_ = false;
+    return result;
+  }
+
+  bool ok() const { return ok_; }
+  // Empty when ok().
+  const std::string& error() const { return error_; }
+
+ private:
+  bool ok_ = true;
+  std::string error_;
 };
 
 }  // namespace neuroaction::random

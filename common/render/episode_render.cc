@@ -47,8 +47,9 @@ absl::Status RenderEpisodeFrames(const highway::EnvConfig& config, uint64_t seed
                                  const std::string& out_dir, const RenderOptions& options,
                                  const StripOptions& strip_options) {
   if (absl::Status status = ValidateRenderOptions(options); !status.ok()) return status;
-  highway::Env env(config);
-  if (!env.error().empty()) return absl::InvalidArgumentError(absl::StrCat("invalid highway config: ", env.error()));
+  random::Result<highway::Env> created = highway::Env::Create(config);
+  if (!created.ok()) return absl::InvalidArgumentError(absl::StrCat("invalid highway config: ", created.error()));
+  highway::Env& env = created.value();
   if (absl::Status status = PrepareDirectory(out_dir); !status.ok()) return status;
 
   std::vector<SurfacePtr> frames;
@@ -79,7 +80,6 @@ absl::Status RenderEpisodeFrames(const highway::EnvConfig& config, uint64_t seed
                                                      env.num_actions() - 1));
     }
     const highway::StepResult& result = env.Step(*action);
-    if (!env.error().empty()) return absl::InternalError(absl::StrCat("highway step failed: ", env.error()));
     observation = result.observation;
     FrameAnnotation annotation;
     annotation.policy_step = step + 1;

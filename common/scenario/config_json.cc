@@ -14,8 +14,8 @@ absl::StatusOr<highway::EnvConfig> ParseEnvConfig(const nlohmann::json& dict, co
   if (absl::Status s = ParseEnvConfigSection(Field{dict, "config"}, "", config); !s.ok()) return s;
   // Rules between keys (policy_frequency divides simulation_frequency,
   // initial_lane_id below lanes_count, ...) and the simulator's own bounds.
-  if (const std::string error = highway::ValidateConfig(config); !error.empty()) {
-    return absl::InvalidArgumentError(absl::StrCat("config: ", error));
+  if (const random::Result<void> valid = highway::ValidateConfig(config); !valid.ok()) {
+    return absl::InvalidArgumentError(absl::StrCat("config: ", valid.error()));
   }
   return config;
 }

@@ -364,15 +364,16 @@ absl::StatusOr<Scenario> LoadScenario(const std::string& path) {
 }
 
 absl::StatusOr<json> Replay(const Scenario& scenario) {
-  highway::Env env(scenario.config);
-  if (!env.error().empty()) return absl::InvalidArgumentError(env.error());
+  random::Result<highway::Env> created = highway::Env::Create(scenario.config);
+  if (!created.ok()) return absl::InvalidArgumentError(absl::StrCat("config: ", created.error()));
+  highway::Env& env = created.value();
   env.LoadScene(scenario.initial);
   json steps = json::array();
   for (size_t t = 0; t < scenario.actions.size(); ++t) {
-    const highway::StepResult& result = env.Step(scenario.actions[t]);
-    if (!env.error().empty()) {
-      return absl::InvalidArgumentError(absl::StrCat("actions[", t, "]: ", env.error()));
+    if (random::Result<void> valid = env.CheckAction(scenario.actions[t]); !valid.ok()) {
+      return absl::InvalidArgumentError(absl::StrCat("actions[", t, "]: ", valid.error()));
     }
+    const highway::StepResult& result = env.Step(scenario.actions[t]);
     // Like gymnasium, stepping past the end of an episode is the caller's
     // choice; golden files stop at terminated/truncated anyway.
     steps.push_back(StepRecord(env, result, static_cast<int>(t)));

@@ -48,8 +48,9 @@ absl::Status RenderPolicyStrip(const policy::MlpPolicy& policy, const problem::P
   if (!parent.empty()) std::filesystem::create_directories(parent, error);
   if (error) return absl::FailedPreconditionError(absl::StrCat("cannot create '", parent.string(), "': ", error.message()));
 
-  highway::Env env(spec.env);
-  if (!env.error().empty()) return absl::InvalidArgumentError(absl::StrCat("highway env: ", env.error()));
+  random::Result<highway::Env> created = highway::Env::Create(spec.env);
+  if (!created.ok()) return absl::InvalidArgumentError(absl::StrCat("highway env: ", created.error()));
+  highway::Env& env = created.value();
   const render::RenderOptions options;
   std::vector<render::SurfacePtr> frames;
   std::vector<std::string> captions;
@@ -68,8 +69,10 @@ absl::Status RenderPolicyStrip(const policy::MlpPolicy& policy, const problem::P
     absl::StatusOr<int> action =
         spec.stochastic_actions ? policy.SampleAction(observation, action_rng) : policy.Act(observation);
     if (!action.ok()) return action.status();
+    if (random::Result<void> valid = env.CheckAction(*action); !valid.ok()) {
+      return absl::InternalError(absl::StrCat("highway env at step ", step, ": ", valid.error()));
+    }
     const highway::StepResult& result = env.Step(*action);
-    if (!env.error().empty()) return absl::InternalError(absl::StrCat("highway env at step ", step, ": ", env.error()));
     observation = result.observation;
     const bool last = result.terminated || result.truncated;
     if (step % step_interval == 0 || last) {

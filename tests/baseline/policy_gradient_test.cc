@@ -25,7 +25,7 @@ struct Sample {
 // several seeds, with arbitrary actions and score coefficients.
 std::vector<Sample> DrivingSamples(int count, uint64_t seed) {
   std::mt19937_64 rng(seed);
-  highway::Env env{highway::EnvConfig{}};
+  highway::Env env = highway::Env::Create(highway::EnvConfig{}).value();
   std::vector<Sample> samples;
   std::span<const float> observation = env.Reset(seed);
   while (static_cast<int>(samples.size()) < count) {

@@ -62,14 +62,14 @@ TEST(SampleEpisode, RecordsWhatTheObjectivesMeasure) {
   const problem::ProblemSpec spec = ReluSpec();
   const policy::MlpPolicy policy = policy::InitialPolicy(spec.architecture, uint64_t{5}).value();
   const Eigen::Vector3d weight(0.2, 0.3, 0.5);
-  highway::Env env(spec.env);
+  highway::Env env = highway::Env::Create(spec.env).value();
   std::mt19937_64 rng(9);
   const SampledEpisode episode =
       SampleEpisode(policy, env, 1234, ScalarisedRewardCoefficients(spec, weight), rng).value();
   ASSERT_EQ(static_cast<int>(episode.actions.size()), episode.outcome.steps);
   ASSERT_EQ(episode.observations.size(), episode.actions.size() * 25);
 
-  highway::Env replay(spec.env);
+  highway::Env replay = highway::Env::Create(spec.env).value();
   std::span<const float> observation = replay.Reset(1234);
   double high_speed = 0, right_lane = 0, collision = 0;
   for (size_t t = 0; t < episode.actions.size(); ++t) {
@@ -111,7 +111,7 @@ TEST(ReinforceLearner, ImprovesTheScalarisedReturnOnATinyBudget) {
   settings.adam.learning_rate = 0.01;
   ReinforceLearner learner = ReinforceLearner::Create(spec, weight, settings, initial, 77).value();
   const Eigen::VectorXd start = learner.parameters();
-  highway::Env env(spec.env);
+  highway::Env env = highway::Env::Create(spec.env).value();
   for (int update = 1; update <= 8; ++update) {
     ASSERT_TRUE(learner.Update(env, problem::TrainingSeeds(1, update, 8)).ok());
   }

@@ -6,3 +6,7 @@ neuroaction_test(cli_status_report_test SOURCES status_report_test.cc LIBS neuro
 neuroaction_test(cli_experiment_test SOURCES experiment_cli_test.cc LIBS nlohmann_json::nlohmann_json absl::strings)
 add_dependencies(cli_experiment_test neuroaction)
 neuroaction_test(cli_command_line_test SOURCES command_line_test.cc LIBS neuroaction_cli absl::flags_reflection)
+# The inputs catalogue of docs/inputs.md through the real binaries.
+find_package(ZLIB REQUIRED)
+neuroaction_test(cli_inputs_test SOURCES inputs_catalogue_test.cc LIBS ZLIB::ZLIB neuroaction_io)
+add_dependencies(cli_inputs_test neuroaction neuroaction-coordinator)

@@ -68,7 +68,7 @@ TEST_P(GoldenSubsteps, EverySubstepIsBitIdentical) {
   absl::StatusOr<scenario::Scenario> scenario =
       scenario::LoadScenario(ScenarioPath("golden_substep_libm", GetParam()));
   ASSERT_TRUE(scenario.ok()) << scenario.status();
-  highway::Env env(scenario->config);
+  highway::Env env = highway::Env::Create(scenario->config).value();
   env.LoadScene(scenario->initial);
   const nlohmann::json& steps = scenario->document["steps"];
   for (size_t t = 0; t < steps.size(); ++t) {

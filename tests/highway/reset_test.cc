@@ -22,7 +22,7 @@ class ResetMatchesGolden : public ::testing::TestWithParam<int> {};
 TEST_P(ResetMatchesGolden, InitialRecordIsBitIdentical) {
   absl::StatusOr<scenario::Scenario> scenario = scenario::LoadScenario(ScenarioPath(GetParam()));
   ASSERT_TRUE(scenario.ok()) << scenario.status();
-  highway::Env env(scenario->config);
+  highway::Env env = highway::Env::Create(scenario->config).value();
   env.Reset(static_cast<uint64_t>(GetParam()));
   nlohmann::json expected = scenario->document["initial"];
   nlohmann::json actual = scenario::InitialRecord(env);
@@ -37,7 +37,7 @@ TEST_P(ResetMatchesGolden, InitialRecordIsBitIdentical) {
 INSTANTIATE_TEST_SUITE_P(Seeds, ResetMatchesGolden, ::testing::Range(0, 40));
 
 std::vector<double> Trajectory(uint64_t seed, int steps) {
-  highway::Env env(highway::EnvConfig{});
+  highway::Env env = highway::Env::Create(highway::EnvConfig{}).value();
   std::vector<double> values;
   for (float f : env.Reset(seed)) values.push_back(f);
   for (int t = 0; t < steps; ++t) {
@@ -63,45 +63,52 @@ TEST(ResetDeterminism, DifferentSeedsGiveDifferentScenes) {
 }
 
 TEST(ResetDeterminism, ResetAfterAnEpisodeEqualsAFreshEnv) {
-  highway::Env reused(highway::EnvConfig{});
+  highway::Env reused = highway::Env::Create(highway::EnvConfig{}).value();
   reused.Reset(3);
   for (int t = 0; t < 10; ++t) reused.Step(3);
   reused.Reset(11);
-  highway::Env fresh(highway::EnvConfig{});
+  highway::Env fresh = highway::Env::Create(highway::EnvConfig{}).value();
   fresh.Reset(11);
   testing::JsonDiff diff;
   testing::DiffJson(scenario::InitialRecord(fresh), scenario::InitialRecord(reused), "initial", 0.0, diff);
   EXPECT_EQ(diff.first_mismatch, "");
 }
 
-TEST(EnvErrors, ActionOutOfRangeIsRejectedWithoutChangingTheScene) {
-  highway::Env env(highway::EnvConfig{});
+TEST(EnvErrors, ActionOutOfRangeIsNamedBeforeStepping) {
+  highway::Env env = highway::Env::Create(highway::EnvConfig{}).value();
   env.Reset(0);
-  const double x_before = env.scene().vehicles[0].x;
-  env.Step(5);
-  EXPECT_EQ(env.error(), "action 5 is out of range: expected 0..4");
-  EXPECT_EQ(env.scene().vehicles[0].x, x_before);
-  EXPECT_EQ(env.scene().steps, 0);
+  EXPECT_TRUE(env.CheckAction(4).ok());
+  EXPECT_EQ(env.CheckAction(5).error(), "action 5 is out of range: expected 0..4");
+  EXPECT_EQ(env.CheckAction(-1).error(), "action -1 is out of range: expected 0..4");
+  // Stepping with one anyway is a programming error, not a silent no-op.
+  EXPECT_DEATH(env.Step(5), "Env::Step: action 5 is out of range: expected 0..4");
 }
 
-TEST(EnvErrors, InvalidConfigIsReported) {
+TEST(EnvErrors, AnInvalidConfigGivesNoEnv) {
   highway::EnvConfig config;
   config.lanes_count = 0;
-  highway::Env env(config);
-  EXPECT_EQ(env.error(), "lanes_count = 0: expected at least 1");
+  random::Result<highway::Env> env = highway::Env::Create(config);
+  ASSERT_FALSE(env.ok());
+  EXPECT_EQ(env.error(), "lanes_count = 0: expected an integer in [1, 100]");
   config.lanes_count = 4;
   config.policy_frequency = 4;
-  EXPECT_NE(highway::Env(config).error().find("not a multiple of policy_frequency"), std::string::npos);
+  EXPECT_EQ(highway::Env::Create(config).error(),
+            "simulation_frequency = 15 is not a multiple of policy_frequency = 4: expected the policy period to be a "
+            "whole number of simulation steps");
+  config.policy_frequency = 1;
+  config.duration = 1e9;
+  config.vehicles_count = 0;
+  EXPECT_EQ(highway::ValidateConfig(config).error(), "duration = 1e+09: expected a number of seconds in (0, 3600]");
 }
 
 TEST(FastPreset, HasHighwayFastV0Settings) {
-  const auto config = highway::PresetConfig("highway-fast-v0");
-  ASSERT_TRUE(config.has_value());
-  highway::Env env(*config);
+  const random::Result<highway::EnvConfig> config = highway::PresetConfig("highway-fast-v0");
+  ASSERT_TRUE(config.ok());
+  highway::Env env = highway::Env::Create(config.value()).value();
   env.Reset(0);
   EXPECT_EQ(env.scene().vehicles.size(), 21u);
   EXPECT_EQ(env.road().lanes_count(), 3);
-  EXPECT_EQ(config->FramesPerPolicyStep(), 5);
+  EXPECT_EQ(config.value().FramesPerPolicyStep(), 5);
   EXPECT_FALSE(env.scene().vehicles[1].check_collisions);
   EXPECT_TRUE(env.scene().vehicles[0].check_collisions);
   int steps = 0;
@@ -111,7 +118,8 @@ TEST(FastPreset, HasHighwayFastV0Settings) {
     if (result.terminated || result.truncated) break;
   }
   EXPECT_LE(steps, 30);
-  EXPECT_FALSE(highway::PresetConfig("highway-v9").has_value());
+  EXPECT_EQ(highway::PresetConfig("highway-v9").error(),
+            "unknown preset 'highway-v9': expected highway-v0 or highway-fast-v0");
 }
 
 }  // namespace

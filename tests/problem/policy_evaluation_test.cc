@@ -35,7 +35,7 @@ struct DirectSums {
 DirectSums DirectRollout(const policy::MlpPolicy& policy, const std::vector<uint64_t>& seeds) {
   DirectSums totals;
   for (uint64_t seed : seeds) {
-    highway::Env env(highway::EnvConfig{});
+    highway::Env env = highway::Env::Create(highway::EnvConfig{}).value();
     std::span<const float> observation = env.Reset(seed);
     double high_speed = 0, right_lane = 0, collision = 0;
     int steps = 0;

@@ -31,7 +31,7 @@ int CountFrames(const std::string& dir) {
 // Steps taken by the simulator itself before the episode ends or the
 // actions run out: the number of frames after the reset frame.
 int StepsTaken(const highway::EnvConfig& config, uint64_t seed, const std::vector<int>& actions) {
-  highway::Env env(config);
+  highway::Env env = highway::Env::Create(config).value();
   env.Reset(seed);
   int steps = 0;
   for (const int action : actions) {
@@ -102,7 +102,7 @@ TEST(RenderPolicyEpisode, AsksThePolicyForEveryStepWithTheCurrentObservation) {
   const std::string dir = testing::FreshDirectory("episode_policy");
   highway::EnvConfig config;
   config.duration = 4;
-  highway::Env reference(config);
+  highway::Env reference = highway::Env::Create(config).value();
   const std::span<const float> reset = reference.Reset(7);
   const std::vector<float> expected_first(reset.begin(), reset.end());
 

@@ -96,7 +96,7 @@ SurfacePtr RenderThroughPng(const highway::Scene& scene, const highway::Road& ro
 }
 
 TEST(RenderScene, ResetSceneImageHasTheRequestedSize) {
-  highway::Env env(highway::EnvConfig{});
+  highway::Env env = highway::Env::Create(highway::EnvConfig{}).value();
   env.Reset(0);
   RenderOptions custom;
   custom.screen_width = 640;
@@ -119,7 +119,7 @@ class BothFramings : public ::testing::TestWithParam<RenderOptions> {};
 
 TEST_P(BothFramings, EgoAndTrafficHaveTheirColoursAtTheirScreenPositions) {
   const RenderOptions& options = GetParam();
-  highway::Env env(highway::EnvConfig{});
+  highway::Env env = highway::Env::Create(highway::EnvConfig{}).value();
   env.Reset(0);
   SurfacePtr image = RenderThroughPng(env.scene(), env.road(), options,
                                       options.lateral_framing == LateralFraming::kCentreRoad ? "ego_c" : "ego_f");
@@ -190,7 +190,7 @@ TEST(RenderScene, CrashedVehiclesAreRedWithAnX) {
 TEST(RenderScene, EgoThatCrashedInTheSimulatorIsDrawnCrashed) {
   // Seed 0 with this drive rear-ends traffic at step 7 (the simulator is
   // bit-identical to highway-env, so this is a fixed fact of the seed).
-  highway::Env env(highway::EnvConfig{});
+  highway::Env env = highway::Env::Create(highway::EnvConfig{}).value();
   env.Reset(0);
   for (const int action : {1, 3, 3, 0, 1, 2, 2}) env.Step(action);
   ASSERT_TRUE(env.scene().vehicles.front().crashed);
@@ -299,7 +299,7 @@ std::vector<int> TextRows(cairo_surface_t* image, const RenderOptions& options) 
 }
 
 TEST(RenderScene, HeaderCarriesOneLineOfStateAndASecondForRewards) {
-  highway::Env env(highway::EnvConfig{});
+  highway::Env env = highway::Env::Create(highway::EnvConfig{}).value();
   env.Reset(0);
   const RenderOptions options;
   SurfacePtr plain = RenderOrDie(env.scene(), env.road(), options);

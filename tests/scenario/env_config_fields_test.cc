@@ -89,7 +89,7 @@ TEST(EnvConfigFields, LimitsAreTheSimulatorsAndNameTheKey) {
   // ValidateConfig holds a programmatic config to the same bounds.
   highway::EnvConfig config;
   config.duration = 3601;
-  EXPECT_EQ(highway::ValidateConfig(config), "duration = 3601: expected a number of seconds in (0, 3600]");
+  EXPECT_EQ(highway::ValidateConfig(config).error(), "duration = 3601: expected a number of seconds in (0, 3600]");
 }
 
 TEST(EnvConfigFields, UnknownKeysAreNamedWithTheirSection) {

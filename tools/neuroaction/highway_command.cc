@@ -14,10 +14,12 @@
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_split.h"
+#include "common/cli/command_line.h"
 #include "tools/neuroaction/commands.h"
 #include "tools/neuroaction/env_flags.h"
 #include "tools/neuroaction/flags.h"
 #include "common/highway/env.h"
+#include "common/io/excerpt.h"
 #include "common/io/file.h"
 #include "common/io/json_reader.h"
 #include "common/random/numpy_generator.h"
@@ -31,7 +33,7 @@ namespace {
 
 int Fail(const absl::Status& status) {
   std::fprintf(stderr, "neuroaction highway: %s\n", std::string(status.message()).c_str());
-  return 1;
+  return ExitCode(status);
 }
 
 absl::Status RequireFlag(const std::string& value, const char* flag) {
@@ -90,7 +92,9 @@ absl::StatusOr<SceneRequest> SceneRequestFromFlags() {
 int Reset() {
   absl::StatusOr<SceneRequest> request = SceneRequestFromFlags();
   if (!request.ok()) return Fail(request.status());
-  highway::Env env(request->config);
+  random::Result<highway::Env> created = highway::Env::Create(request->config);
+  if (!created.ok()) return Fail(absl::InvalidArgumentError(created.error()));
+  highway::Env& env = created.value();
   env.Reset(request->seed);
   if (absl::Status s = WriteJson(request->out, scenario::InitialRecord(env)); !s.ok()) return Fail(s);
   std::printf("initial scene of seed %llu (%zu vehicles) -> %s\n", static_cast<unsigned long long>(request->seed),
@@ -108,8 +112,9 @@ struct BenchTotals {
 
 // Episodes e = first..last-1 use reset seed `seed + e`; the random policy
 // draws its actions like the golden protocol, default_rng(1000 + reset seed).
+// Precondition: `config` is valid and `policy`'s actions are in its range.
 BenchTotals RunEpisodes(const highway::EnvConfig& config, BenchPolicy policy, uint64_t seed, int first, int last) {
-  highway::Env env(config);
+  highway::Env env = highway::Env::Create(config).value();
   BenchTotals totals;
   for (int e = first; e < last; ++e) {
     const uint64_t episode_seed = seed + static_cast<uint64_t>(e);
@@ -144,7 +149,7 @@ int Bench() {
     policy = BenchPolicy::kFaster;
   } else {
     return Fail(absl::InvalidArgumentError(
-        absl::StrCat("--policy=", policy_name, ": expected idle, random or faster")));
+        absl::StrCat("--policy=", io::Excerpt(policy_name), ": expected idle, random or faster")));
   }
   const int episodes = absl::GetFlag(FLAGS_episodes);
   const int threads = absl::GetFlag(FLAGS_threads);
@@ -156,6 +161,17 @@ int Bench() {
   if (!seed.ok()) return Fail(seed.status());
   absl::StatusOr<highway::EnvConfig> config = EnvConfigFromFlags();
   if (!config.ok()) return Fail(config.status());
+  {
+    const random::Result<highway::Env> probe = highway::Env::Create(*config);
+    if (!probe.ok()) return Fail(absl::InvalidArgumentError(probe.error()));
+    // idle is 1 and faster 3 in the full action set; a reduced one may lack them.
+    const int fixed_action = policy == BenchPolicy::kFaster ? 3 : 1;
+    if (const random::Result<void> valid = probe.value().CheckAction(fixed_action);
+        policy != BenchPolicy::kRandom && !valid.ok()) {
+      return Fail(absl::InvalidArgumentError(
+          absl::StrCat("--policy=", policy_name, ": ", valid.error(), " (the config's action space)")));
+    }
+  }
 
   std::vector<BenchTotals> per_thread(static_cast<size_t>(threads));
   const auto start = std::chrono::steady_clock::now();
@@ -205,7 +221,7 @@ absl::StatusOr<std::vector<int>> ParseActions(const std::string& text, int num_a
   for (absl::string_view item : absl::StrSplit(text, ',')) {
     int action = 0;
     if (!absl::SimpleAtoi(item, &action) || action < 0 || action >= num_actions) {
-      return absl::InvalidArgumentError(absl::StrCat("--actions: '", std::string(item), "' is not an action in 0..",
+      return absl::InvalidArgumentError(absl::StrCat("--actions: '", io::Excerpt(item), "' is not an action in 0..",
                                                      num_actions - 1, " (or use --actions=random)"));
     }
     actions.push_back(action);
@@ -216,7 +232,9 @@ absl::StatusOr<std::vector<int>> ParseActions(const std::string& text, int num_a
 int Render() {
   absl::StatusOr<SceneRequest> request = SceneRequestFromFlags();
   if (!request.ok()) return Fail(request.status());
-  const int num_actions = highway::Env(request->config).num_actions();
+  const random::Result<highway::Env> probe = highway::Env::Create(request->config);
+  if (!probe.ok()) return Fail(absl::InvalidArgumentError(probe.error()));
+  const int num_actions = probe.value().num_actions();
   absl::StatusOr<std::vector<int>> actions = ParseActions(absl::GetFlag(FLAGS_actions), num_actions, request->seed);
   if (!actions.ok()) return Fail(actions.status());
   if (absl::Status s = render::RenderEpisode(request->config, request->seed, *actions, request->out,

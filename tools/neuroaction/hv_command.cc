@@ -20,6 +20,8 @@
 #include "absl/strings/string_view.h"
 #include "tools/neuroaction/commands.h"
 #include "tools/neuroaction/flags.h"
+#include "common/cli/command_line.h"
+#include "common/io/excerpt.h"
 #include "common/io/file.h"
 #include "common/metrics/hypervolume.h"
 #include "common/metrics/number_format.h"
@@ -28,6 +30,12 @@ namespace neuroaction::cli {
 namespace {
 
 constexpr char kUsage[] = "usage: neuroaction hv --ref r1,r2,... FILE.csv";
+
+// Bounds on the CSV (besides the file reader's 64 MiB): exact hypervolume
+// in more dimensions, or of more points, is not a computation that ends.
+constexpr size_t kMaxRows = 1'000'000;
+constexpr size_t kMaxColumns = 1'000'000;
+constexpr int kMaxObjectives = 32;
 
 // Whole-string finite number; std::from_chars so that the locale never
 // changes the decimal separator.
@@ -44,7 +52,7 @@ absl::StatusOr<Eigen::VectorXd> ParseReferencePoint(absl::string_view text) {
   Eigen::VectorXd reference(static_cast<Eigen::Index>(parts.size()));
   for (size_t k = 0; k < parts.size(); ++k) {
     if (!ParseFiniteNumber(parts[k], &reference[static_cast<Eigen::Index>(k)])) {
-      return absl::InvalidArgumentError(absl::StrCat("--ref value ", k + 1, " '", parts[k],
+      return absl::InvalidArgumentError(absl::StrCat("--ref value ", k + 1, " '", io::Excerpt(parts[k]),
                                                      "' is not a finite number (expected --ref r1,r2,...)"));
     }
   }
@@ -81,20 +89,30 @@ absl::StatusOr<metrics::PointSet> ReadObjectives(const std::string& path) {
     return absl::InvalidArgumentError(absl::StrCat("'", path, "' is empty; expected a header line with f1, f2, ..."));
   }
   const std::vector<absl::string_view> header = absl::StrSplit(absl::StripAsciiWhitespace(lines[header_line]), ',');
+  if (header.size() > kMaxColumns) {
+    return absl::InvalidArgumentError(absl::StrCat("'", path, "' header (line ", header_line + 1, ") has ",
+                                                   header.size(), " columns: at most ", kMaxColumns, " are read"));
+  }
   std::map<int, size_t> objective_columns;  // objective number -> column
   for (size_t column = 0; column < header.size(); ++column) {
     const absl::string_view name = CleanHeaderCell(header[column]);
     const int number = ObjectiveNumber(name);
     if (number == 0) continue;
     if (!objective_columns.emplace(number, column).second) {
-      return absl::InvalidArgumentError(absl::StrCat("'", path, "' header names column '", name, "' twice"));
+      return absl::InvalidArgumentError(
+          absl::StrCat("'", path, "' header names column '", io::Excerpt(name), "' twice"));
     }
   }
   if (objective_columns.empty()) {
-    return absl::InvalidArgumentError(absl::StrCat("'", path, "' header '", absl::StripAsciiWhitespace(lines[header_line]),
+    return absl::InvalidArgumentError(absl::StrCat("'", path, "' header '",
+                                                   io::Excerpt(absl::StripAsciiWhitespace(lines[header_line])),
                                                    "' has no objective columns; expected f1, f2, ..."));
   }
   const int objectives = objective_columns.rbegin()->first;
+  if (objectives > kMaxObjectives) {
+    return absl::InvalidArgumentError(absl::StrCat("'", path, "' header has column f", objectives, ": at most f",
+                                                   kMaxObjectives, " (exact hypervolume in more dimensions is out of reach)"));
+  }
   for (int k = 1; k <= objectives; ++k) {
     if (!objective_columns.contains(k)) {
       return absl::InvalidArgumentError(
@@ -107,7 +125,11 @@ absl::StatusOr<metrics::PointSet> ReadObjectives(const std::string& path) {
   for (size_t line = header_line + 1; line < lines.size(); ++line) {
     const absl::string_view row_text = absl::StripAsciiWhitespace(lines[line]);
     if (row_text.empty()) continue;
-    ++rows;
+    if (static_cast<size_t>(++rows) > kMaxRows) {
+      return absl::InvalidArgumentError(
+          absl::StrCat("'", path, "' has more than ", kMaxRows, " data rows (line ", line + 1, "): at most ", kMaxRows,
+                       " are read"));
+    }
     const std::vector<absl::string_view> cells = absl::StrSplit(row_text, ',');
     if (cells.size() != header.size()) {
       return absl::InvalidArgumentError(absl::StrCat("'", path, "' row ", rows, " (line ", line + 1, ") has ",
@@ -118,7 +140,7 @@ absl::StatusOr<metrics::PointSet> ReadObjectives(const std::string& path) {
       double value = 0.0;
       if (!ParseFiniteNumber(cell, &value)) {
         return absl::InvalidArgumentError(absl::StrCat("'", path, "' row ", rows, " (line ", line + 1, "), column f", k,
-                                                       ": '", absl::StripAsciiWhitespace(cell),
+                                                       ": '", io::Excerpt(absl::StripAsciiWhitespace(cell)),
                                                        "' is not a finite number"));
       }
       values.push_back(value);
@@ -152,7 +174,7 @@ int RunHvCommand(const std::vector<std::string>& args) {
   absl::StatusOr<metrics::PointSet> points = ReadObjectives(args[0]);
   if (!points.ok()) {
     std::fprintf(stderr, "neuroaction hv: %s\n", std::string(points.status().message()).c_str());
-    return 1;
+    return ExitCode(points.status());
   }
   if (points->cols() != reference->size()) {
     std::fprintf(stderr, "neuroaction hv: --ref has %ld values but '%s' has %ld objective columns (f1..f%ld)\n",

@@ -34,8 +34,10 @@
 #include "tools/neuroaction/flags.h"
 #include "common/io/file.h"
 #include "common/metrics/number_format.h"
+#include "common/io/memory_limit.h"
 #include "common/moea/algorithm_registry.h"
 #include "common/moea/front_quality.h"
+#include "common/moea/memory_estimate.h"
 #include "common/moea/problem_runner.h"
 #include "common/moea/problems.h"
 #include "nlohmann/json.hpp"
@@ -89,6 +91,15 @@ absl::Status Solve() {
   absl::StatusOr<std::unique_ptr<moea::TestProblem>> problem =
       moea::MakeTestProblem(problem_name, absl::GetFlag(FLAGS_objectives), absl::GetFlag(FLAGS_variables));
   if (!problem.ok()) return problem.status();
+  if (population < 1) return absl::InvalidArgumentError(absl::StrCat("--population is ", population, ", expected >= 1"));
+  const moea::MemoryEstimate memory =
+      moea::PopulationRunMemory(population, (*problem)->NumVariables(), (*problem)->NumObjectives());
+  if (absl::Status s = io::CheckMemoryEstimate(absl::StrCat("--population ", population, " with --variables ",
+                                                            (*problem)->NumVariables()),
+                                               memory.bytes, memory.breakdown);
+      !s.ok()) {
+    return s;
+  }
   absl::StatusOr<std::unique_ptr<moea::Algorithm>> algorithm =
       moea::MakeAlgorithm(algorithm_name, moea::SetupFor(**problem, population, static_cast<uint64_t>(seed)));
   if (!algorithm.ok()) return algorithm.status();
@@ -143,7 +154,9 @@ int RunMoeaCommand(const std::vector<std::string>& args) {
     return 2;
   }
   if (absl::Status s = Solve(); !s.ok()) {
-    std::fprintf(stderr, "neuroaction moea solve: %s\n%s\n", std::string(s.message()).c_str(), Usage().c_str());
+    std::fprintf(stderr, "neuroaction moea solve: %s\n", std::string(s.message()).c_str());
+    // The usage answers a missing flag; other errors name what is expected.
+    if (absl::GetFlag(FLAGS_problem).empty()) std::fprintf(stderr, "%s\n", Usage().c_str());
     return s.code() == absl::StatusCode::kInvalidArgument ? 2 : 1;
   }
   return 0;

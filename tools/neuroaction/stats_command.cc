@@ -18,6 +18,8 @@
 #include "absl/strings/string_view.h"
 #include "tools/neuroaction/commands.h"
 #include "tools/neuroaction/flags.h"
+#include "common/cli/command_line.h"
+#include "common/io/excerpt.h"
 #include "common/io/file.h"
 #include "common/metrics/number_format.h"
 #include "common/metrics/rank_sum_test.h"
@@ -27,6 +29,10 @@ namespace neuroaction::cli {
 namespace {
 
 constexpr char kUsage[] = "usage: neuroaction stats --a FILE --b FILE";
+
+// Besides the file reader's 64 MiB: more numbers than this in one sample is
+// not a sample of independent runs.
+constexpr size_t kMaxSample = 1'000'000;
 
 bool ParseFiniteNumber(absl::string_view text, double* value) {
   if (!text.empty() && text.front() == '+') text.remove_prefix(1);
@@ -46,7 +52,11 @@ absl::StatusOr<std::vector<double>> ReadSample(const std::string& path) {
     double value = 0.0;
     if (!ParseFiniteNumber(text, &value)) {
       return absl::InvalidArgumentError(
-          absl::StrCat("'", path, "' line ", line + 1, ": '", text, "' is not a finite number"));
+          absl::StrCat("'", path, "' line ", line + 1, ": '", io::Excerpt(text), "' is not a finite number"));
+    }
+    if (sample.size() == kMaxSample) {
+      return absl::InvalidArgumentError(absl::StrCat("'", path, "' line ", line + 1, ": more than ", kMaxSample,
+                                                     " numbers; at most ", kMaxSample, " are read"));
     }
     sample.push_back(value);
   }
@@ -70,12 +80,12 @@ int RunStatsCommand(const std::vector<std::string>& args) {
   absl::StatusOr<std::vector<double>> a = ReadSample(path_a);
   if (!a.ok()) {
     std::fprintf(stderr, "neuroaction stats: %s\n", std::string(a.status().message()).c_str());
-    return 1;
+    return ExitCode(a.status());
   }
   absl::StatusOr<std::vector<double>> b = ReadSample(path_b);
   if (!b.ok()) {
     std::fprintf(stderr, "neuroaction stats: %s\n", std::string(b.status().message()).c_str());
-    return 1;
+    return ExitCode(b.status());
   }
   const absl::StatusOr<double> median_a = metrics::Median(*a);
   const absl::StatusOr<double> iqr_a = metrics::InterquartileRange(*a);

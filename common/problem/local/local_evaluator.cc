@@ -20,7 +20,8 @@ absl::StatusOr<std::unique_ptr<LocalEvaluator>> LocalEvaluator::Create(const Pro
 
 LocalEvaluator::LocalEvaluator(const ProblemSpec& spec, int threads) : spec_(spec), pool_(threads) {
   envs_.reserve(static_cast<size_t>(threads));
-  for (int t = 0; t < threads; ++t) envs_.push_back(std::make_unique<highway::Env>(spec_.env));
+  // Create validated the spec, so every Env can be made.
+  for (int t = 0; t < threads; ++t) envs_.push_back(std::make_unique<highway::Env>(highway::Env::Create(spec_.env).value()));
 }
 
 absl::StatusOr<BatchEvaluation> LocalEvaluator::Evaluate(const Eigen::MatrixXd& decisions,

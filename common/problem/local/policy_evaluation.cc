@@ -11,19 +11,18 @@ namespace neuroaction::problem {
 
 absl::StatusOr<EpisodeOutcome> DriveEpisode(highway::Env& env, uint64_t seed, const ActionChooser& choose,
                                             const StepObserver& observe) {
-  if (!env.error().empty()) return absl::FailedPreconditionError(absl::StrCat("highway env: ", env.error()));
   EpisodeOutcome outcome;
   outcome.seed = seed;
   std::span<const float> observation = env.Reset(seed);
   while (true) {
     absl::StatusOr<int> action = choose(observation);
     if (!action.ok()) return action.status();
+    if (random::Result<void> valid = env.CheckAction(*action); !valid.ok()) {
+      return absl::InternalError(absl::StrCat("highway env at step ", outcome.steps, " of seed ", seed, ": ",
+                                              valid.error()));
+    }
     const int target_lane = env.scene().vehicles.front().target_lane;
     const highway::StepResult& step = env.Step(*action);
-    if (!env.error().empty()) {
-      return absl::InternalError(absl::StrCat("highway env at step ", outcome.steps, " of seed ", seed, ": ",
-                                              env.error()));
-    }
     ++outcome.steps;
     outcome.high_speed += step.rewards.high_speed;
     outcome.right_lane += step.rewards.right_lane;
@@ -55,7 +54,9 @@ absl::StatusOr<PolicyEvaluation> EvaluatePolicy(const ProblemSpec& spec, std::sp
   if (absl::Status status = ValidateProblemSpec(spec); !status.ok()) return status;
   absl::StatusOr<policy::MlpPolicy> policy = policy::DecodePolicy(spec.architecture, decision_vector);
   if (!policy.ok()) return policy.status();
-  highway::Env env(spec.env);
+  random::Result<highway::Env> created = highway::Env::Create(spec.env);
+  if (!created.ok()) return absl::InvalidArgumentError(absl::StrCat("env config: ", created.error()));
+  highway::Env& env = created.value();
   PolicyEvaluation evaluation;
   evaluation.episodes.reserve(seeds.size());
   for (uint64_t seed : seeds) {
