@@ -88,7 +88,7 @@ TEST_F(HighwayCli, ZeroLanesIsNamed) {
   Write("config.json", R"({"lanes_count": 0})");
   const CommandResult run = RunTool("highway reset --seed 0 --config " + Path("config.json") + " --out " + Path("x.json"));
   EXPECT_NE(run.exit_code, 0);
-  EXPECT_NE(run.err.find("config.lanes_count: expected an integer >= 1, got 0"), std::string::npos) << Output(run);
+  EXPECT_NE(run.err.find("config.lanes_count: expected an integer in [1, 100], got 0"), std::string::npos) << Output(run);
 }
 
 TEST_F(HighwayCli, FrequenciesThatDoNotDivideAreNamed) {

@@ -177,7 +177,7 @@ TEST(ProblemSpecProto, BadMessagesNameTheField) {
       {"NaN target speed", [](v1::ProblemSpec& m) { m.mutable_env()->mutable_action()->set_target_speeds(1, std::nan("")); },
        "problem.env.action.target_speeds[1] = nan: expected a finite number"},
       {"negative duration", [](v1::ProblemSpec& m) { m.mutable_env()->set_duration(-1); },
-       "problem: env config: duration = -1: expected a positive number of seconds"},
+       "problem: env config: duration = -1: expected a number of seconds in (0, 3600]"},
       {"architecture does not fit",
        [](v1::ProblemSpec& m) { m.mutable_architecture()->set_observation_size(24); },
        "problem: policy architecture 24 -> 32 tanh -> 32 tanh -> 5 does not fit the env: expected 25 inputs "
