@@ -5,4 +5,4 @@
 add_executable(neuroaction-worker main.cc)
 neuroaction_strict(neuroaction-worker)
 target_link_libraries(neuroaction-worker PRIVATE
-  neuroaction_service absl::flags absl::flags_parse absl::flags_usage absl::strings spdlog::spdlog)
+  neuroaction_service neuroaction_cli absl::flags absl::strings spdlog::spdlog)

@@ -18,12 +18,9 @@
 #include <vector>
 
 #include "absl/flags/flag.h"
-#include "absl/flags/parse.h"
-#include "absl/flags/usage.h"
-#include "absl/flags/usage_config.h"
 #include "absl/status/status.h"
-#include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
+#include "common/cli/command_line.h"
 #include "common/service/grpc_server.h"
 #include "common/service/registration_client.h"
 #include "common/service/worker_service.h"
@@ -121,22 +118,17 @@ int Run(const sigset_t& stop_signals) {
 
 }  // namespace
 
-// --help lists the flags defined in this file (absl's default looks for a
-// file named after the binary). All of them are single words, so absl's
-// spelling is the documented one.
-bool IsWorkerFlagFile(absl::string_view filename) { return absl::StrContains(filename, "worker/main.cc"); }
+constexpr char kUsage[] =
+    "Serves the NeuroAction evaluation service (neuroaction.v1.Worker) until SIGTERM/SIGINT.\n"
+    "  neuroaction-worker --listen HOST:PORT [--threads T] [--coordinator ADDR]\n"
+    "                     [--advertise HOST:PORT] [--grace SECONDS]";
 
 int main(int argc, char** argv) {
-  absl::FlagsUsageConfig usage_config;
-  usage_config.contains_help_flags = IsWorkerFlagFile;
-  usage_config.contains_helpshort_flags = IsWorkerFlagFile;
-  absl::SetFlagsUsageConfig(usage_config);
-  absl::SetProgramUsageMessage(
-      "Serves the NeuroAction evaluation service (neuroaction.v1.Worker) until SIGTERM/SIGINT.\n"
-      "  neuroaction-worker --listen HOST:PORT [--threads T] [--coordinator ADDR]\n"
-      "                     [--advertise HOST:PORT] [--grace SECONDS]");
-  const std::vector<char*> positional = absl::ParseCommandLine(argc, argv);
-  if (positional.size() > 1) return Usage(absl::StrCat("unexpected argument '", positional[1], "'"));
+  const neuroaction::cli::CommandLine command_line = neuroaction::cli::ParseCommandLine(argc, argv, kUsage);
+  if (command_line.exit_code) return *command_line.exit_code;
+  if (command_line.positional.size() > 1) {
+    return Usage(absl::StrCat("unexpected argument '", command_line.positional[1], "'"));
+  }
   spdlog::set_default_logger(spdlog::stderr_color_mt("worker"));
   spdlog::set_pattern("[%H:%M:%S.%e] %v");
   // Blocked before any thread starts, so every gRPC and evaluation thread

@@ -347,8 +347,8 @@ using WorkerFlagsTest = BinaryTest;
 
 TEST_F(WorkerFlagsTest, HelpListsTheFlags) {
   const CommandResult result = RunBinary("neuroaction-worker", "--help");
-  EXPECT_EQ(result.exit_code, 1) << "absl's --help exits 1";
-  const std::string help = result.out + result.err;
+  EXPECT_EQ(result.exit_code, 0);
+  const std::string& help = result.out;
   for (const char* flag : {"--listen", "--threads", "--coordinator", "--advertise", "--grace"}) {
     EXPECT_NE(help.find(flag), std::string::npos) << flag << " missing from --help:\n" << help;
   }
@@ -363,6 +363,11 @@ TEST_F(WorkerFlagsTest, BadFlagsExitTwoNamingTheFlag) {
       {"--listen 127.0.0.1", "neuroaction-worker: --listen: address '127.0.0.1': no port, expected HOST:PORT (see --help)"},
       {"--listen 127.0.0.1:0 --threads 2000", "neuroaction-worker: --threads = 2000: expected 0..1024 (see --help)"},
       {"--listen 127.0.0.1:0 stray", "neuroaction-worker: unexpected argument 'stray' (see --help)"},
+      {"--listen 127.0.0.1:0 --threads two", std::string(NEUROACTION_BIN_DIR) +
+                                                 "/neuroaction-worker: --threads=two: Illegal value 'two' specified "
+                                                 "for flag --threads (see --help)"},
+      {"--listen 127.0.0.1:0 --thread 2", std::string(NEUROACTION_BIN_DIR) +
+                                              "/neuroaction-worker: unknown flag --thread (see --help)"},
   };
   for (const auto& c : cases) {
     const CommandResult result = RunBinary("neuroaction-worker", c.arguments);
