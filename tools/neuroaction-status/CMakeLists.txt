@@ -10,5 +10,4 @@ target_link_libraries(neuroaction_status_report
 add_executable(neuroaction-status main.cc)
 neuroaction_strict(neuroaction-status)
 target_link_libraries(neuroaction-status PRIVATE
-  neuroaction_status_report neuroaction_proto_services gRPC::grpc++ absl::flags absl::flags_parse absl::flags_usage
-  absl::strings)
+  neuroaction_status_report neuroaction_cli neuroaction_proto_services gRPC::grpc++ absl::flags absl::strings)

@@ -1,6 +1,6 @@
 // neuroaction-status: asks a running coordinator how its run is doing.
 //
-//   neuroaction-status --coordinator HOST:PORT [--json] [--watch SECONDS]
+//   neuroaction-status --coordinator HOST:PORT [--json] [--watch SECONDS] [--timeout SECONDS]
 //
 // Prints a table (or, with --json, one JSON object per query on one line);
 // --watch asks again every SECONDS until the run has finished or failed.
@@ -8,15 +8,10 @@
 #include <cstdio>
 #include <string>
 #include <thread>
-#include <vector>
 
 #include "absl/flags/flag.h"
-#include "absl/flags/usage_config.h"
-#include "absl/flags/parse.h"
-#include "absl/flags/usage.h"
-#include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
-#include "absl/strings/string_view.h"
+#include "common/cli/command_line.h"
 #include "grpcpp/grpcpp.h"
 #include "proto/v1/coordinator.grpc.pb.h"
 #include "tools/neuroaction-status/status_report.h"
@@ -28,10 +23,9 @@ ABSL_FLAG(double, timeout, 5, "Seconds to wait for each answer");
 
 namespace {
 
-// --help lists the flags of this file.
-bool IsStatusFlagFile(absl::string_view filename) {
-  return absl::StrContains(filename, "tools/neuroaction-status/main.cc");
-}
+constexpr char kUsage[] =
+    "Shows the status of a running NeuroAction experiment.\n"
+    "  neuroaction-status --coordinator HOST:PORT [--json] [--watch SECONDS] [--timeout SECONDS]";
 
 int Usage(const std::string& message) {
   std::fprintf(stderr, "neuroaction-status: %s (see --help)\n", message.c_str());
@@ -41,15 +35,11 @@ int Usage(const std::string& message) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  absl::FlagsUsageConfig usage_config;
-  usage_config.contains_help_flags = IsStatusFlagFile;
-  usage_config.contains_helpshort_flags = IsStatusFlagFile;
-  absl::SetFlagsUsageConfig(usage_config);
-  absl::SetProgramUsageMessage(
-      "Shows the status of a running NeuroAction experiment.\n"
-      "  neuroaction-status --coordinator HOST:PORT [--json] [--watch SECONDS]");
-  const std::vector<char*> positional = absl::ParseCommandLine(argc, argv);
-  if (positional.size() > 1) return Usage(absl::StrCat("unexpected argument '", positional[1], "'"));
+  const neuroaction::cli::CommandLine command_line = neuroaction::cli::ParseCommandLine(argc, argv, kUsage);
+  if (command_line.exit_code) return *command_line.exit_code;
+  if (command_line.positional.size() > 1) {
+    return Usage(absl::StrCat("unexpected argument '", command_line.positional[1], "'"));
+  }
   const std::string address = absl::GetFlag(FLAGS_coordinator);
   const double watch = absl::GetFlag(FLAGS_watch);
   const double timeout = absl::GetFlag(FLAGS_timeout);
