@@ -19,7 +19,7 @@
 
 namespace neuroaction::coordinator {
 
-// Paper defaults (SPEC section 5).
+// Paper defaults (README "Running an experiment (one machine)").
 inline constexpr char kDefaultAlgorithm[] = "nsga2";
 inline constexpr int kDefaultPopulation = 50;
 inline constexpr int kDefaultEvaluations = 1000;

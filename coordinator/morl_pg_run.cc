@@ -60,7 +60,8 @@ absl::StatusOr<ExperimentSettings> MorlPgRunSettings(const ExperimentSettings& c
     return absl::InvalidArgumentError(absl::StrCat("MORL-PG network: ", architecture.status().message()));
   }
   settings.problem.architecture = *std::move(architecture);
-  settings.problem.stochastic_actions = false;  // scored deterministically, as SPEC section 6 asks
+  // Scored deterministically (argmax), as README "MORL-PG, the gradient baseline" says.
+  settings.problem.stochastic_actions = false;
   ASSIGN_OR_RETURN(const Eigen::MatrixXd weights, baseline::MorlPgWeights(morl_pg.weight_vectors));
   settings.population = static_cast<int>(weights.rows());
   RETURN_IF_ERROR(problem::ValidateProblemSpec(settings.problem));

@@ -1,4 +1,4 @@
-// MORL-PG, the paper's gradient baseline (SPEC section 6): one REINFORCE
+// MORL-PG, the paper's gradient baseline (README "MORL-PG, the gradient baseline"): one REINFORCE
 // learner (reinforce.h) per weight vector of a linear scalarisation, the
 // weights spread evenly over the simplex, each with its own 25-32-32-5 ReLU
 // policy network of policy::MlpPolicy's architecture and layout (so trained

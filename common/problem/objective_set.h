@@ -2,7 +2,7 @@
 // "objective_set"), computed from an evaluator's paper objectives and, where
 // needed, its per-episode outcomes, so every Evaluator (local or remote)
 // serves every set unchanged. All minimised.
-//   paper                 f = (speed, right_lane, collision)          (SPEC section 4)
+//   paper                 f = (speed, right_lane, collision)          (the paper's)
 //   collision-constraint  f = (speed, right_lane), collision a hard constraint:
 //                         violation = the collision objective, 0 = no crash in
 //                         any episode (constrained domination, Deb 2002)

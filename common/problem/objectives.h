@@ -1,4 +1,4 @@
-// The driving objectives of NeuroAction (SPEC section 4), all minimised:
+// The driving objectives of NeuroAction (README "Running an experiment (one machine)"), all minimised:
 //   f = (speed, right_lane, collision)
 //   speed      = -w_s * (1/E) sum_j sum_t high_speed_t(s_j)
 //   right_lane = -w_r * (1/E) sum_j sum_t right_lane_t(s_j)

@@ -1,4 +1,4 @@
-// The paper's published results (SPEC section 7; Sci. Rep. 16:7403, 2026,
+// The paper's published results (README "The report"; Sci. Rep. 16:7403, 2026,
 // Tables 1-2) and the honest comparison of our ordering with theirs.
 // Their HV is in their units, ours in ours (raw objectives, reference point
 // (0, 0, 1)), so only orderings and marks compare, not magnitudes.
