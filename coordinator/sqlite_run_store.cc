@@ -97,9 +97,14 @@ absl::StatusOr<std::string> SerializeDeterministically(const neuroaction::proto:
 // The connection settings of every store: WAL (readers never block the
 // commit, a commit is one sequential append) and synchronous=FULL (the WAL
 // is synced at every commit, so a committed generation survives a power
-// cut, at one fsync per generation). A live reader can hold the lock
-// briefly; wait for it instead of failing.
+// cut, at one fsync per generation). A live reader (a user's sqlite3, a
+// test polling the store) can hold the lock briefly; wait for it instead of
+// failing. The wait is set first: switching to WAL needs the exclusive lock,
+// and a reader that opened the new file a moment earlier holds a shared one.
 absl::Status Configure(SqliteDatabase& database) {
+  if (absl::Status s = database.Execute("PRAGMA busy_timeout = 10000", "configuring the connection"); !s.ok()) {
+    return s;
+  }
   absl::StatusOr<SqliteStatement> journal = database.Prepare("PRAGMA journal_mode = WAL", "enabling WAL");
   if (!journal.ok()) return journal.status();
   absl::StatusOr<bool> row = journal->Step();
@@ -109,7 +114,7 @@ absl::Status Configure(SqliteDatabase& database) {
         absl::StrCat(database.path(), ": cannot use write-ahead logging (journal mode ",
                      *row ? journal->Text(0) : "unknown", "); is it on a file system without shared memory?"));
   }
-  return database.Execute("PRAGMA synchronous = FULL; PRAGMA busy_timeout = 10000", "configuring the connection");
+  return database.Execute("PRAGMA synchronous = FULL", "configuring the connection");
 }
 
 absl::StatusOr<int64_t> QueryInt(SqliteDatabase& database, absl::string_view sql, absl::string_view what) {
