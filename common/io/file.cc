@@ -8,7 +8,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
+#include <filesystem>
 
 #include "absl/status/status.h"
 #include "absl/strings/match.h"
@@ -121,6 +121,31 @@ absl::StatusOr<std::string> Inflate(const std::string& path, const std::string& 
   return contents;
 }
 
+// A full disk, a quota or a file size limit, whatever the step.
+absl::StatusCode CodeOf(int error, absl::StatusCode otherwise) {
+  return error == ENOSPC || error == EDQUOT || error == EFBIG ? absl::StatusCode::kResourceExhausted : otherwise;
+}
+
+absl::Status WriteError(const std::string& path, int error, absl::StatusCode otherwise) {
+  return absl::Status(CodeOf(error, otherwise), absl::StrCat("cannot write '", path, "': ", std::strerror(error)));
+}
+
+// Makes a rename into the directory of `path` durable. Filesystems that
+// cannot sync a directory (EINVAL) are left as they are.
+absl::Status SyncDirectoryOf(const std::string& path) {
+  const std::string directory = std::filesystem::path(path).parent_path().string();
+  const int fd = ::open(directory.empty() ? "." : directory.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return absl::OkStatus();  // a directory one may write but not read
+  const int synced = ::fsync(fd);
+  const int error = errno;
+  ::close(fd);
+  if (synced != 0 && error != EINVAL) {
+    return absl::Status(CodeOf(error, absl::StatusCode::kDataLoss),
+                        absl::StrCat("cannot sync the directory of '", path, "': ", std::strerror(error)));
+  }
+  return absl::OkStatus();
+}
+
 }  // namespace
 
 absl::StatusOr<std::string> ReadFile(absl::string_view path_view, const ReadLimits& limits) {
@@ -132,21 +157,36 @@ absl::StatusOr<std::string> ReadFile(absl::string_view path_view, const ReadLimi
 
 absl::Status WriteFile(absl::string_view path_view, absl::string_view contents) {
   const std::string path(path_view);
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) {
-      return absl::PermissionDeniedError(
-          absl::StrCat("cannot write '", temporary, "': ", std::strerror(errno)));
-    }
-    out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
-    if (!out) return absl::DataLossError(absl::StrCat("error writing '", temporary, "'"));
+  // Unique to this thread of this process, so concurrent writers of one
+  // path never share a temporary; a crashed writer's leftover is reused.
+  const std::string temporary = absl::StrCat(path, ".tmp-", ::getpid(), "-", ::gettid());
+  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd < 0) return WriteError(path, errno, absl::StatusCode::kPermissionDenied);
+  const auto abandon = [&](int error, absl::StatusCode code) {
+    ::close(fd);
+    ::unlink(temporary.c_str());
+    return WriteError(path, error, code);
+  };
+  for (size_t written = 0; written < contents.size();) {
+    const ssize_t n = ::write(fd, contents.data() + written, contents.size() - written);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) return abandon(errno, absl::StatusCode::kDataLoss);
+    written += static_cast<size_t>(n);
   }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    return absl::PermissionDeniedError(
-        absl::StrCat("cannot rename '", temporary, "' to '", path, "': ", std::strerror(errno)));
+  // Delayed allocation and network filesystems report a full disk only here.
+  if (::fsync(fd) != 0) return abandon(errno, absl::StatusCode::kDataLoss);
+  if (::close(fd) != 0) {
+    const int error = errno;
+    ::unlink(temporary.c_str());
+    return WriteError(path, error, absl::StatusCode::kDataLoss);
   }
-  return absl::OkStatus();
+  if (::rename(temporary.c_str(), path.c_str()) != 0) {
+    const int error = errno;
+    ::unlink(temporary.c_str());
+    return absl::Status(CodeOf(error, absl::StatusCode::kPermissionDenied),
+                        absl::StrCat("cannot rename '", temporary, "' to '", path, "': ", std::strerror(error)));
+  }
+  return SyncDirectoryOf(path);
 }
 
 }  // namespace neuroaction::io

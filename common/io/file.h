@@ -26,7 +26,18 @@ struct ReadLimits {
 
 absl::StatusOr<std::string> ReadFile(absl::string_view path, const ReadLimits& limits = {});
 
-// Writes atomically: to a temporary file beside `path`, then renamed over it.
+// Every file NeuroAction writes goes through WriteFile, but for two that
+// must stay the inode they are: the run store, run.sqlite (SQLite journals
+// and syncs its own writes), and run.lock (the flock'ed holder note). The
+// contents go to a temporary file beside `path`, PATH.tmp-PID-TID (the same
+// directory, so the rename stays on one filesystem); every write, the fsync
+// and the close are checked; the temporary is then renamed over `path` and
+// the directory fsync'ed, so `path` holds either its old contents or all of
+// the new ones, never a part. On any error the temporary is removed and the
+// Status names `path` and the system's reason, e.g. "cannot write
+// 'run/front.csv': No space left on device" (ResourceExhausted for a full
+// disk or quota, PermissionDenied when the file cannot be created or
+// renamed, DataLoss for other write and sync errors).
 absl::Status WriteFile(absl::string_view path, absl::string_view contents);
 
 }  // namespace neuroaction::io
