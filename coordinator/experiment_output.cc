@@ -103,6 +103,13 @@ absl::Status WriteExperimentOutput(const ExperimentSettings& settings, const Exp
     return absl::InternalError(absl::StrCat("cannot create output directory ", policies.string(), ": ",
                                             error.message()));
   }
+  // summary.json marks a complete directory: gone before any file changes
+  // (a resumed or repeated run), written again only after all of them.
+  std::filesystem::remove(root / "summary.json", error);
+  if (error) {
+    return absl::PermissionDeniedError(
+        absl::StrCat("cannot remove ", (root / "summary.json").string(), ": ", error.message()));
+  }
   // A previous run into the same directory may have left a larger front.
   for (const std::filesystem::directory_entry& entry : std::filesystem::directory_iterator(policies, error)) {
     if (entry.path().extension() == ".safetensors") std::filesystem::remove(entry.path(), error);

@@ -27,7 +27,10 @@ namespace neuroaction::coordinator {
 absl::StatusOr<nlohmann::ordered_json> SummaryJson(const ExperimentSettings& settings, const ExperimentResult& result,
                                                    const nlohmann::ordered_json& baseline = nullptr);
 
-// Creates `directory` if needed and writes every file above (each atomically).
+// Creates `directory` if needed and writes every file above, each through
+// io::WriteFile (synced, renamed into place): summary.json is removed first
+// and written last, so it stands only beside a complete set of this run's
+// files; an error (a full disk, say) leaves no summary.json.
 absl::Status WriteExperimentOutput(const ExperimentSettings& settings, const ExperimentResult& result,
                                    const std::string& directory,
                                    const nlohmann::ordered_json& baseline = nullptr);

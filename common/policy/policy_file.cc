@@ -1,13 +1,8 @@
 #include "common/policy/policy_file.h"
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
-#include <fstream>
 #include <iterator>
-#include <sstream>
 #include <utility>
 #include <vector>
 
@@ -194,26 +189,7 @@ absl::StatusOr<MlpPolicy> PolicyFromSafetensors(std::string_view bytes,
 absl::Status WritePolicyFile(const std::string& path, const MlpPolicy& policy) {
   absl::StatusOr<std::string> bytes = PolicyToSafetensors(policy);
   if (!bytes.ok()) return bytes.status();
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) {
-      return absl::InternalError(
-          absl::StrCat("cannot open '", temporary, "' for writing: ", std::strerror(errno)));
-    }
-    out.write(bytes->data(), static_cast<std::streamsize>(bytes->size()));
-    out.close();
-    if (!out) {
-      return absl::InternalError(absl::StrCat("cannot write '", temporary, "'"));
-    }
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    const std::string reason = std::strerror(errno);
-    std::remove(temporary.c_str());
-    return absl::InternalError(
-        absl::StrCat("cannot rename '", temporary, "' to '", path, "': ", reason));
-  }
-  return absl::OkStatus();
+  return io::WriteFile(path, *bytes);
 }
 
 absl::StatusOr<MlpPolicy> ReadPolicyFile(const std::string& path,

@@ -9,5 +9,5 @@ add_library(neuroaction_render
 neuroaction_strict(neuroaction_render)
 target_include_directories(neuroaction_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(neuroaction_render PUBLIC neuroaction_highway PkgConfig::CAIRO
-  absl::status absl::statusor absl::strings absl::str_format)
+  absl::status absl::statusor absl::strings absl::str_format PRIVATE neuroaction_io)
 

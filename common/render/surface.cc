@@ -3,6 +3,7 @@
 #include <cstring>
 
 #include "absl/strings/str_cat.h"
+#include "common/io/file.h"
 
 namespace neuroaction::render {
 namespace {
@@ -31,11 +32,20 @@ absl::StatusOr<SurfacePtr> CreateImageSurface(int width, int height) {
 
 absl::Status WritePng(cairo_surface_t* surface, const std::string& path) {
   cairo_surface_flush(surface);
-  const cairo_status_t status = cairo_surface_write_to_png(surface, path.c_str());
+  // Encoded in memory, then written like every other file (io::WriteFile:
+  // checked, synced, renamed into place).
+  std::string png;
+  const cairo_status_t status = cairo_surface_write_to_png_stream(
+      surface,
+      [](void* closure, const unsigned char* data, unsigned int length) {
+        static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+        return CAIRO_STATUS_SUCCESS;
+      },
+      &png);
   if (status != CAIRO_STATUS_SUCCESS) {
-    return absl::UnavailableError(absl::StrCat("cannot write PNG '", path, "': ", cairo_status_to_string(status)));
+    return absl::InternalError(absl::StrCat("cannot encode PNG '", path, "': ", cairo_status_to_string(status)));
   }
-  return absl::OkStatus();
+  return io::WriteFile(path, png);
 }
 
 absl::StatusOr<SurfacePtr> ReadPng(const std::string& path) {

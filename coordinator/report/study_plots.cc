@@ -2,6 +2,7 @@
 
 #include <spawn.h>
 #include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -36,15 +37,45 @@ std::string Color(size_t index) {
 
 std::string Quoted(const std::string& text) { return absl::StrCat("\"", absl::StrReplaceAll(text, {{"\"", "\\\""}}), "\""); }
 
-std::string Preamble(const std::string& png, int width, int height) {
+// Set by RunGnuplot: the PNG goes to gnuplot's standard output instead of
+// the file a script names when it is run by hand.
+constexpr char kPngToStdout[] = "neuroaction_png_to_stdout";
+
+// The start of the script of figure `name`: drawn to ../<name>.png (the
+// report directory) when run by hand in plots/.
+std::string Preamble(const std::string& name, int width, int height) {
   return absl::StrCat("set terminal pngcairo size ", width, ",", height, " enhanced font 'DejaVu Sans,11'\n",
-                      "set output ", Quoted(png), "\n", "set encoding utf8\n", "set key outside right top\n",
-                      "set grid lc rgb '#dddddd'\n", "set border lc rgb '#555555'\n");
+                      "if (!exists(\"", kPngToStdout, "\")) set output ", Quoted(absl::StrCat("../", name, ".png")),
+                      "\n", "set encoding utf8\n", "set key outside right top\n", "set grid lc rgb '#dddddd'\n",
+                      "set border lc rgb '#555555'\n");
 }
 
-absl::Status WriteAndPlot(const std::string& plots_dir, const std::string& script_name, const std::string& script) {
+// plots/<name>.gp, drawn to <name>.png in the report directory.
+absl::Status WriteAndPlot(const std::string& plots_dir, const std::string& name, const std::string& script) {
+  const std::string script_name = absl::StrCat(name, ".gp");
   if (absl::Status s = io::WriteFile((fs::path(plots_dir) / script_name).string(), script); !s.ok()) return s;
-  return RunGnuplot(plots_dir, script_name);
+  return RunGnuplot(plots_dir, script_name, (fs::path(plots_dir).parent_path() / absl::StrCat(name, ".png")).string());
+}
+
+// A descriptor of an anonymous in-memory file for a child's output.
+absl::StatusOr<int> MemoryFile(const char* name) {
+  const int fd = ::memfd_create(name, MFD_CLOEXEC);
+  if (fd < 0) return absl::InternalError(absl::StrCat("cannot create a memory file for gnuplot: ", std::strerror(errno)));
+  return fd;
+}
+
+// Everything written to memory file `fd`, which is closed.
+absl::StatusOr<std::string> TakeContents(int fd) {
+  std::string contents;
+  char buffer[1 << 16];
+  ssize_t n = 0;
+  while ((n = ::pread(fd, buffer, sizeof buffer, static_cast<off_t>(contents.size()))) > 0) {
+    contents.append(buffer, static_cast<size_t>(n));
+  }
+  const int error = errno;
+  ::close(fd);
+  if (n < 0) return absl::InternalError(absl::StrCat("cannot read gnuplot's output: ", std::strerror(error)));
+  return contents;
 }
 
 absl::StatusOr<std::string> PlotsDirectory(const std::string& report_dir) {
@@ -59,43 +90,59 @@ std::string Num(double value) { return metrics::FormatNumber(value); }
 
 }  // namespace
 
-absl::Status RunGnuplot(const std::string& directory, const std::string& script) {
+absl::Status RunGnuplot(const std::string& directory, const std::string& script, const std::string& png) {
   // gnuplot runs in the plots directory (its scripts name files relative to
-  // it), with no shell in between, so no path is ever interpreted.
-  const std::string log = (fs::path(directory) / (script + ".log")).string();
+  // it), with no shell in between, so no path is ever interpreted. Its PNG
+  // (standard output) and messages (standard error) go to memory, then to
+  // their files through io::WriteFile like every file the report writes.
+  absl::StatusOr<int> image = MemoryFile("gnuplot-png");
+  if (!image.ok()) return image.status();
+  absl::StatusOr<int> messages = MemoryFile("gnuplot-log");
+  if (!messages.ok()) {
+    ::close(*image);
+    return messages.status();
+  }
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addchdir_np(&actions, directory.c_str());
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-  std::vector<std::string> argv_text = {"gnuplot", script};
+  posix_spawn_file_actions_adddup2(&actions, *image, STDOUT_FILENO);
+  posix_spawn_file_actions_adddup2(&actions, *messages, STDERR_FILENO);
+  std::vector<std::string> argv_text = {"gnuplot", "-e", absl::StrCat(kPngToStdout, " = 1"), script};
   std::vector<char*> argv;
   for (std::string& text : argv_text) argv.push_back(text.data());
   argv.push_back(nullptr);
   pid_t pid = 0;
   const int spawned = posix_spawnp(&pid, "gnuplot", &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
+  int status = 0;
+  int waited = 0;
+  if (spawned == 0) {
+    while ((waited = waitpid(pid, &status, 0)) < 0 && errno == EINTR) {
+    }
+  }
+  const int wait_error = errno;
+  absl::StatusOr<std::string> drawn = TakeContents(*image);
+  absl::StatusOr<std::string> log = TakeContents(*messages);
   if (spawned == ENOENT) {
     return absl::FailedPreconditionError(
         "gnuplot is not installed (apt-get install gnuplot-nox; deploy/install-deps.sh installs it)");
   }
   if (spawned != 0) return absl::InternalError(absl::StrCat("cannot start gnuplot: ", std::strerror(spawned)));
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) return absl::InternalError(absl::StrCat("waiting for gnuplot: ", std::strerror(errno)));
-  }
+  if (waited < 0) return absl::InternalError(absl::StrCat("waiting for gnuplot: ", std::strerror(wait_error)));
+  if (!drawn.ok()) return drawn.status();
+  if (!log.ok()) return log.status();
+  if (absl::Status s = io::WriteFile((fs::path(directory) / (script + ".log")).string(), *log); !s.ok()) return s;
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    absl::StatusOr<std::string> messages = io::ReadFile(log);
     return absl::InternalError(absl::StrCat("gnuplot ", script, " in ", directory,
-                                            " failed: ", messages.ok() ? *messages : "(no output)"));
+                                            " failed: ", log->empty() ? "(no output)" : *log));
   }
-  return absl::OkStatus();
+  return io::WriteFile(png, *drawn);
 }
 
 absl::StatusOr<Figure> PlotHypervolumeHistory(const Study& study, const std::string& report_dir) {
   absl::StatusOr<std::string> plots = PlotsDirectory(report_dir);
   if (!plots.ok()) return plots.status();
-  std::string script = Preamble("../hv_over_evaluations.png", 900, 520);
+  std::string script = Preamble("hv_over_evaluations", 900, 520);
   absl::StrAppend(&script, "set xlabel 'evaluations'\nset ylabel 'hypervolume of the population front (training)'\n",
                   "set style fill transparent solid 0.18 noborder\n");
   std::vector<std::string> commands;
@@ -131,7 +178,7 @@ absl::StatusOr<Figure> PlotHypervolumeHistory(const Study& study, const std::str
   }
   if (commands.empty()) return absl::NotFoundError("no generations.csv rows to plot");
   absl::StrAppend(&script, "plot ", absl::StrJoin(commands, ", \\\n     "), "\n");
-  if (absl::Status s = WriteAndPlot(*plots, "hv_over_evaluations.gp", script); !s.ok()) return s;
+  if (absl::Status s = WriteAndPlot(*plots, "hv_over_evaluations", script); !s.ok()) return s;
   return Figure{"hv_over_evaluations.png", "Hypervolume over evaluations",
                 "Median over runs (line) and interquartile range (band) of the hypervolume of each generation's "
                 "population front on its training seeds, per algorithm."};
@@ -146,13 +193,13 @@ absl::StatusOr<Figure> PlotDispersion(const std::vector<Table1Row>& rows, const 
                     " ", Num(row.test.median != 0 ? row.test.iqr / row.test.median : 0), "\n");
   }
   if (absl::Status s = io::WriteFile((fs::path(*plots) / "dispersion.dat").string(), data); !s.ok()) return s;
-  std::string script = Preamble("../dispersion.png", 820, 460);
+  std::string script = Preamble("dispersion", 820, 460);
   absl::StrAppend(&script, "set style data histograms\nset style histogram clustered gap 1\n",
                   "set style fill solid 0.85 border -1\nset boxwidth 0.9\nset yrange [0:*]\n",
                   "set ylabel 'IQR / median of hypervolume'\n",
                   "plot 'dispersion.dat' using 2:xtic(1) title 'training seeds' lc rgb '", Color(0), "', \\\n",
                   "     '' using 3 title 'test seeds' lc rgb '", Color(1), "'\n");
-  if (absl::Status s = WriteAndPlot(*plots, "dispersion.gp", script); !s.ok()) return s;
+  if (absl::Status s = WriteAndPlot(*plots, "dispersion", script); !s.ok()) return s;
   return Figure{"dispersion.png", "Normalised dispersion (paper Fig. 2)",
                 "Interquartile range of the runs' hypervolume divided by its median, per algorithm, on the training "
                 "and on the held-out test seeds."};
@@ -184,15 +231,15 @@ absl::StatusOr<std::vector<Figure>> PlotFronts(const Study& study, const std::st
     ++index;
   }
   if (commands_3d.empty()) return absl::NotFoundError("no fronts to plot");
-  std::string script_3d = Preamble("../fronts_3d.png", 900, 640);
+  std::string script_3d = Preamble("fronts_3d", 900, 640);
   absl::StrAppend(&script_3d, "set xlabel 'speed reward (sum of high\\_speed)'\n",
                   "set ylabel 'right-lane reward (sum)'\nset zlabel 'collision' rotate parallel\n",
                   "set view 62, 38\nset ticslevel 0\n", "splot ", absl::StrJoin(commands_3d, ", \\\n      "), "\n");
-  if (absl::Status s = WriteAndPlot(*plots, "fronts_3d.gp", script_3d); !s.ok()) return s;
-  std::string script_2d = Preamble("../fronts_speed_right_lane.png", 900, 560);
+  if (absl::Status s = WriteAndPlot(*plots, "fronts_3d", script_3d); !s.ok()) return s;
+  std::string script_2d = Preamble("fronts_speed_right_lane", 900, 560);
   absl::StrAppend(&script_2d, "set xlabel 'speed reward (sum of high\\_speed)'\n",
                   "set ylabel 'right-lane reward (sum)'\n", "plot ", absl::StrJoin(commands_2d, ", \\\n     "), "\n");
-  if (absl::Status s = WriteAndPlot(*plots, "fronts_speed_right_lane.gp", script_2d); !s.ok()) return s;
+  if (absl::Status s = WriteAndPlot(*plots, "fronts_speed_right_lane", script_2d); !s.ok()) return s;
   return std::vector<Figure>{
       {"fronts_3d.png", "Pareto fronts in 3-D (paper Fig. 3)",
        "The front of each algorithm's best run (largest test hypervolume), training objectives shown as rewards: "

@@ -1,7 +1,8 @@
 // The report's figures, drawn by gnuplot's pngcairo terminal (Debian's
 // gnuplot-nox): a data file and a script per figure in DIR/report/plots/,
-// then `gnuplot SCRIPT` run there. The scripts stay beside the PNGs, so a
-// figure can be restyled and redrawn by hand.
+// then `gnuplot SCRIPT` run there. The scripts stay in plots/, so a figure
+// can be restyled and redrawn by hand (`cd plots && gnuplot fronts_3d.gp`
+// writes ../fronts_3d.png).
 #pragma once
 
 #include <string>
@@ -36,8 +37,10 @@ absl::StatusOr<Figure> PlotDispersion(const std::vector<Table1Row>& rows, const 
 // right-lane projection.
 absl::StatusOr<std::vector<Figure>> PlotFronts(const Study& study, const std::string& report_dir);
 
-// Runs gnuplot on `script` in `directory`; FailedPrecondition when gnuplot is
-// not installed, Internal with gnuplot's messages when it fails.
-absl::Status RunGnuplot(const std::string& directory, const std::string& script);
+// Runs gnuplot on `script` in `directory` and writes the PNG it draws to
+// `png` (io::WriteFile) and its messages to `script`.log; FailedPrecondition
+// when gnuplot is not installed, Internal with gnuplot's messages when it
+// fails.
+absl::Status RunGnuplot(const std::string& directory, const std::string& script, const std::string& png);
 
 }  // namespace neuroaction::coordinator::report

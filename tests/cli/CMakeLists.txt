@@ -12,3 +12,6 @@ neuroaction_test(cli_command_line_test SOURCES command_line_test.cc LIBS neuroac
 find_package(ZLIB REQUIRED)
 neuroaction_test(cli_inputs_test SOURCES inputs_catalogue_test.cc LIBS ZLIB::ZLIB neuroaction_io)
 add_dependencies(cli_inputs_test neuroaction neuroaction-coordinator)
+# A full disk (a tmpfs the test mounts) through the real binaries.
+neuroaction_test(cli_full_disk_test SOURCES full_disk_test.cc LIBS GTest::gmock)
+add_dependencies(cli_full_disk_test neuroaction neuroaction-coordinator)
