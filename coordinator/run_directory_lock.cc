@@ -43,8 +43,11 @@ absl::Status WriteHolder(int fd, const std::string& path) {
   const std::string text = ThisProcess() + "\n";
   if (::ftruncate(fd, 0) != 0 || ::pwrite(fd, text.data(), text.size(), 0) != static_cast<ssize_t>(text.size()) ||
       ::fsync(fd) != 0) {
-    return absl::PermissionDeniedError(
-        absl::StrCat("cannot write the lock file ", path, ": ", std::strerror(errno)));
+    // A full disk is a failure of the machine (exit 1), not of --out.
+    const int error = errno;
+    return absl::Status(error == ENOSPC || error == EDQUOT ? absl::StatusCode::kResourceExhausted
+                                                          : absl::StatusCode::kPermissionDenied,
+                        absl::StrCat("cannot write the lock file ", path, ": ", std::strerror(error)));
   }
   return absl::OkStatus();
 }

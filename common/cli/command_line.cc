@@ -1,7 +1,9 @@
 #include "common/cli/command_line.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <string_view>
 #include <utility>
 
@@ -48,6 +50,15 @@ int ExitCode(const absl::Status& status) {
     default:
       return 1;
   }
+}
+
+int FlushedExitCode(const std::string& program, int exit_code) {
+  const bool flushed = std::fflush(stdout) == 0;
+  const int error = errno;
+  if (flushed && !std::ferror(stdout)) return exit_code;
+  std::fprintf(stderr, "%s: cannot write standard output: %s\n", program.c_str(),
+               flushed ? "write error" : std::strerror(error));
+  return exit_code == 0 ? 1 : exit_code;
 }
 
 std::string FlagSpelling(const std::string& absl_name) {

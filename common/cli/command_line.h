@@ -36,6 +36,12 @@ std::string HelpText(const std::string& usage);
 // (anything else).
 int ExitCode(const absl::Status& status);
 
+// `exit_code` once standard output is flushed and checked; when what the
+// program printed could not all be written (a full disk behind `> FILE`),
+// "<program>: cannot write standard output: <reason>" on stderr and 1 (or
+// `exit_code` if it was already a failure), never 0.
+int FlushedExitCode(const std::string& program, int exit_code);
+
 // "local_workers" -> "--local-workers".
 std::string FlagSpelling(const std::string& absl_name);
 

@@ -1,5 +1,6 @@
-// A full disk through the real binaries: `neuroaction moea solve --out`,
-// `neuroaction highway render` and `neuroaction-coordinator --out` on a
+// A full disk through the real binaries: `neuroaction moea solve --out` (and
+// its standard output), `neuroaction highway render`,
+// `neuroaction-coordinator` and `neuroaction experiment --suite` on a
 // tmpfs of a few kilobytes mounted by the test (tests/support/tiny_tmpfs.h)
 // exit 1 with stderr naming the file and "No space left on device", and
 // leave no file, empty or partial, at a final name (a file already there
@@ -74,6 +75,32 @@ TEST_F(FullDisk, HighwayRenderExitsOneNamingThePngAndLeavesNone) {
   EXPECT_EQ(run.exit_code, 1) << run.err;
   EXPECT_EQ(run.err, "neuroaction highway: cannot write '" + frames + "/frame_000.png': No space left on device\n");
   EXPECT_EQ(Files().size(), 1u);  // the filler alone
+}
+
+TEST_F(FullDisk, StandardOutputThatCannotBeWrittenIsAFailure) {
+  SKIP_UNLESS_MOUNTED(64 * 1024);
+  ASSERT_TRUE(tmpfs_->Fill());
+  const std::string quality = (disk() / "quality.json").string();
+  const CommandResult run =
+      RunTool("moea solve --problem zdt1 --algorithm nsga2 --population 20 --generations 2 > " + quality);
+  EXPECT_EQ(run.exit_code, 1) << run.err;
+  EXPECT_THAT(run.err, HasSubstr("neuroaction: cannot write standard output: No space left on device\n"));
+}
+
+// A full disk before the run: refused before anything is evaluated, with
+// the file it could not write, and nothing left behind.
+TEST_F(FullDisk, CoordinatorStopsAtTheLockFileBeforeEvaluating) {
+  const std::string config = Write("small.json", R"({"population": 4, "evaluations": 8, "test_seeds": 2})");
+  SKIP_UNLESS_MOUNTED(64 * 1024);
+  ASSERT_TRUE(tmpfs_->Fill());
+  const fs::path run = disk() / "run";
+  const CommandResult refused =
+      RunBinary("neuroaction-coordinator", "--config " + config + " --out " + run.string() + " --local-workers 1");
+  EXPECT_EQ(refused.exit_code, 1) << refused.err;
+  EXPECT_THAT(refused.err, HasSubstr("neuroaction-coordinator: cannot write the lock file " +
+                                     (run / "run.lock").string() + ": No space left on device\n"));
+  EXPECT_THAT(refused.err, ::testing::Not(HasSubstr("generation")));
+  EXPECT_EQ(fs::directory_iterator(run), fs::directory_iterator());
 }
 
 // A run's disk full when its output is written: the run store lives on a

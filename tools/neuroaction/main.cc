@@ -26,9 +26,7 @@ constexpr char kUsage[] =
     "  select DIR --knee | --prefer speed=0.7,right_lane=0.3 | --max collision=0 [--on test|train]\n"
     "  drive --policy FILE.safetensors --seeds S1,S2,...|--test-seeds RUN_DIR [--render OUT]\n";
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int Run(int argc, char** argv) {
   const neuroaction::cli::CommandLine command_line = neuroaction::cli::ParseCommandLine(argc, argv, kUsage);
   if (command_line.exit_code) return *command_line.exit_code;
   const std::vector<std::string>& positional = command_line.positional;
@@ -49,3 +47,9 @@ int main(int argc, char** argv) {
   std::fprintf(stderr, "neuroaction: unknown subcommand '%s'\n\n%s", command.c_str(), kUsage);
   return 2;
 }
+
+}  // namespace
+
+// What a subcommand printed (a JSON line, a table) is checked to have been
+// written: `neuroaction moea solve > FILE` on a full disk exits 1, not 0.
+int main(int argc, char** argv) { return neuroaction::cli::FlushedExitCode("neuroaction", Run(argc, argv)); }
