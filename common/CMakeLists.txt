@@ -1,13 +1,24 @@
 # The libraries, one folder per layer; a folder only includes folders above
-# it in this list:
-#   status, io, random, metrics, policy   (ground floor: std, Eigen, abseil; policy uses random)
-#   highway (simulator: std, Eigen, random), moea (metrics, random, proto messages)
-#   problem (highway, policy), scenario (highway), render (highway)
-#   problem/local (the episode runner and thread-pool evaluator)
-#   cli (command-line plumbing every binary shares: absl only)
-#   baseline (problem, policy, highway, moea's Das-Dennis weights): MORL-PG
-#   wire (neuroaction.v1 messages <-> problem types)
-#   service (gRPC servers, the worker service, registration: wire, problem/local)
+# it in this list (each line names what it uses besides std):
+#   status    abseil (Status macros)
+#   io        abseil, nlohmann_json, zlib (files, bounded JSON, gzip)
+#   random    nothing else (the portable generators and draws)
+#   metrics   Eigen, abseil (hypervolume, indicators, statistics)
+#   policy    random, io (safetensors files), Eigen, abseil
+#   highway   random, Eigen (the simulator)
+#   moea      metrics, random, io, status, proto messages
+#   scenario  highway, io, random (env config JSON, scenario files)
+#   render    highway, cairo
+#   problem   highway, policy, scenario (the spec, objectives, seeds, hash,
+#             the Evaluator interface)
+#   problem/local  problem, highway, policy (episode runner, thread pool,
+#             LocalEvaluator)
+#   baseline  problem/local, moea, metrics, policy, highway (MORL-PG)
+#   wire      problem, policy, highway, proto messages (neuroaction.v1 <->
+#             problem types)
+#   service   wire, problem/local, policy, proto services, gRPC (the servers,
+#             the worker service, registration)
+#   cli       absl flags (command-line plumbing every binary shares)
 add_subdirectory(status)
 add_subdirectory(io)
 add_subdirectory(random)

@@ -10,8 +10,9 @@
 #include "common/policy/initialization.h"
 #include "common/problem/objective_set.h"
 #include "common/problem/objectives.h"
-#include "common/problem/problem_spec.h"
+#include "common/problem/problem_spec_hash.h"
 #include "common/problem/seed_derivation.h"
+#include "common/status/status_macros.h"
 #include "coordinator/experiment_algorithm.h"
 
 namespace neuroaction::coordinator {
@@ -46,9 +47,7 @@ absl::StatusOr<std::unique_ptr<moea::Algorithm>> MakeLoopAlgorithm(const Experim
 
 absl::StatusOr<std::unique_ptr<GenerationLoop>> GenerationLoop::Create(const ExperimentSettings& settings,
                                                                        problem::Evaluator& evaluator) {
-  if (problem::ProblemSpecToJson(evaluator.spec()) != problem::ProblemSpecToJson(settings.problem)) {
-    return absl::InvalidArgumentError("generation loop: the evaluator's problem differs from the experiment's");
-  }
+  RETURN_IF_ERROR(problem::CheckSameProblem(settings.problem, evaluator.spec(), "generation loop"));
   absl::StatusOr<std::unique_ptr<moea::Algorithm>> algorithm = MakeLoopAlgorithm(settings);
   if (!algorithm.ok()) return algorithm.status();
   return std::unique_ptr<GenerationLoop>(new GenerationLoop(settings, evaluator, *std::move(algorithm)));

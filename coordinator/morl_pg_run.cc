@@ -7,6 +7,7 @@
 #include "absl/strings/str_cat.h"
 #include "common/metrics/pareto.h"
 #include "common/problem/problem_spec.h"
+#include "common/problem/problem_spec_hash.h"
 #include "common/problem/seed_derivation.h"
 #include "common/status/status_macros.h"
 #include "coordinator/front.h"
@@ -71,9 +72,7 @@ absl::StatusOr<ExperimentSettings> MorlPgRunSettings(const ExperimentSettings& c
 absl::StatusOr<MorlPgRun> RunMorlPg(const ExperimentSettings& settings, const baseline::MorlPgSettings& morl_pg,
                                     problem::Evaluator& evaluator, int threads) {
   const auto start = std::chrono::steady_clock::now();
-  if (problem::ProblemSpecToJson(evaluator.spec()) != problem::ProblemSpecToJson(settings.problem)) {
-    return absl::InvalidArgumentError("MORL-PG run: the evaluator's problem differs from the run's");
-  }
+  RETURN_IF_ERROR(problem::CheckSameProblem(settings.problem, evaluator.spec(), "MORL-PG run"));
   baseline::MorlPgSettings scored = morl_pg;
   scored.scoring_episodes = settings.episodes_per_evaluation;
   ASSIGN_OR_RETURN(const std::unique_ptr<baseline::MorlPgTrainer> trainer,

@@ -8,7 +8,7 @@
 #include "absl/strings/str_cat.h"
 #include "common/policy/encoding.h"
 #include "common/wire/candidate_proto.h"
-#include "common/wire/problem_spec_hash.h"
+#include "common/problem/problem_spec_hash.h"
 #include "common/wire/problem_spec_proto.h"
 #include "common/wire/request_validation.h"
 #include "coordinator/log_text.h"
@@ -103,7 +103,7 @@ RemoteEvaluator::RemoteEvaluator(const problem::ProblemSpec& spec, const RemoteE
     : spec_(spec),
       options_(options),
       spec_proto_(wire::ProblemSpecToProto(spec)),
-      spec_hash_(wire::ProblemSpecHash(spec)),
+      spec_hash_(problem::ProblemSpecHash(spec)),
       dimension_(policy::ParameterCount(spec.architecture)),
       pool_(options.pool),
       maintenance_([this] { MaintenanceLoop(); }) {}

@@ -7,6 +7,7 @@ add_library(neuroaction_problem
   objectives.cc
   objective_set.cc
   problem_spec.cc
+  problem_spec_hash.cc
 )
 neuroaction_strict(neuroaction_problem)
 target_include_directories(neuroaction_problem PUBLIC ${PROJECT_SOURCE_DIR})

@@ -18,7 +18,7 @@
 namespace neuroaction::service {
 
 struct CachedProblem {
-  std::string hash;  // wire::ProblemSpecHash(spec)
+  std::string hash;  // problem::ProblemSpecHash(spec)
   std::unique_ptr<problem::LocalEvaluator> evaluator;  // evaluator->spec() is the problem
 };
 

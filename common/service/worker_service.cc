@@ -13,7 +13,7 @@
 #include "common/problem/local/policy_evaluation.h"
 #include "common/service/status_conversion.h"
 #include "common/wire/candidate_proto.h"
-#include "common/wire/problem_spec_hash.h"
+#include "common/problem/problem_spec_hash.h"
 #include "common/wire/problem_spec_proto.h"
 #include "spdlog/spdlog.h"
 
@@ -62,7 +62,7 @@ absl::StatusOr<std::shared_ptr<const CachedProblem>> WorkerService::ResolveProbl
   }
   absl::StatusOr<problem::ProblemSpec> spec = wire::ProblemSpecFromProto(request.problem());
   if (!spec.ok()) return spec.status();
-  const std::string hash = wire::ProblemSpecHash(*spec);
+  const std::string hash = problem::ProblemSpecHash(*spec);
   if (hash != request.problem_hash()) {
     return absl::FailedPreconditionError(absl::StrCat("problem_hash ", request.problem_hash(),
                                                       " does not match the problem sent, whose hash is ", hash));

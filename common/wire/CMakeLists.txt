@@ -1,10 +1,9 @@
 # wire: the one place that converts between the neuroaction.v1 messages
 # (proto/v1/) and our own types, for the coordinator and the worker alike:
-# the problem spec and its content hash, decision vectors, episode outcomes,
+# the problem spec, decision vectors, episode outcomes,
 # candidate results, and the checks every Evaluate request passes.
 add_library(neuroaction_wire
   problem_spec_proto.cc
-  problem_spec_hash.cc
   episode_outcome_proto.cc
   candidate_proto.cc
   request_validation.cc

@@ -9,7 +9,7 @@
 #include "common/policy/architecture.h"
 #include "common/problem/local/policy_evaluation.h"
 #include "common/wire/candidate_proto.h"
-#include "common/wire/problem_spec_hash.h"
+#include "common/problem/problem_spec_hash.h"
 #include "common/wire/problem_spec_proto.h"
 #include "common/wire/request_validation.h"
 #include "tests/problem/test_problem.h"
@@ -32,7 +32,7 @@ const std::vector<uint64_t> kSeeds = {1, 2};
 v1::EvaluateRequest Request(const Eigen::MatrixXd& decisions) {
   v1::EvaluateRequest request;
   request.set_protocol_version(v1::PROTOCOL_VERSION);
-  request.set_problem_hash(wire::ProblemSpecHash(Spec()));
+  request.set_problem_hash(problem::ProblemSpecHash(Spec()));
   *request.mutable_problem() = wire::ProblemSpecToProto(Spec());
   for (int i = 0; i < decisions.rows(); ++i) wire::AddCandidate(static_cast<uint64_t>(i), decisions, i, kSeeds, &request);
   return request;
@@ -61,7 +61,7 @@ void BM_DecodeRequest(benchmark::State& state) {
     v1::EvaluateRequest request;
     request.ParseFromString(bytes);
     const problem::ProblemSpec spec = *wire::ProblemSpecFromProto(request.problem());
-    benchmark::DoNotOptimize(wire::ProblemSpecHash(spec));
+    benchmark::DoNotOptimize(problem::ProblemSpecHash(spec));
     benchmark::DoNotOptimize(wire::ValidateBatchShape(request, wire::RequestLimits{}));
     benchmark::DoNotOptimize(wire::ValidateDecisions(request, Dimension()));
     std::vector<const v1::Candidate*> candidates;

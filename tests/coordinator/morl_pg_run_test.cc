@@ -8,6 +8,7 @@
 #include "common/policy/policy_file.h"
 #include "common/problem/local/local_evaluator.h"
 #include "common/problem/local/policy_evaluation.h"
+#include "common/problem/problem_spec_hash.h"
 #include "common/problem/seed_derivation.h"
 #include "coordinator/experiment_config.h"
 #include "coordinator/experiment_output.h"
@@ -104,7 +105,8 @@ TEST(RunMorlPg, RejectsAnEvaluatorForAnotherProblem) {
   const ExperimentSettings settings = MorlPgRunSettings(comparison, morl_pg, MorlPgNetwork{}).value();
   std::unique_ptr<problem::LocalEvaluator> tanh = problem::LocalEvaluator::Create(comparison.problem, 1).value();
   EXPECT_EQ(RunMorlPg(settings, morl_pg, *tanh, 1).status().message(),
-            "MORL-PG run: the evaluator's problem differs from the run's");
+            "MORL-PG run: the evaluator's problem " + problem::ProblemSpecHash(comparison.problem) +
+                " differs from the run's " + problem::ProblemSpecHash(settings.problem));
 }
 
 }  // namespace

@@ -3,3 +3,4 @@ neuroaction_test(problem_policy_evaluation_test SOURCES policy_evaluation_test.c
 neuroaction_test(problem_thread_pool_test SOURCES thread_pool_test.cc LIBS neuroaction_problem_local)
 # The evaluator conformance suite (evaluator_conformance.h) on LocalEvaluator.
 neuroaction_test(problem_local_evaluator_test SOURCES local_evaluator_test.cc LIBS neuroaction_problem_local)
+neuroaction_test(problem_spec_hash_test SOURCES problem_spec_hash_test.cc LIBS neuroaction_problem)

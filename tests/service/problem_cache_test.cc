@@ -2,7 +2,7 @@
 // one evaluator per problem however often it is inserted.
 #include "common/service/problem_cache.h"
 
-#include "common/wire/problem_spec_hash.h"
+#include "common/problem/problem_spec_hash.h"
 #include "gtest/gtest.h"
 #include "tests/problem/test_problem.h"
 
@@ -18,7 +18,7 @@ problem::ProblemSpec SpecWithDuration(double duration) {
 TEST(ProblemCache, KeepsTheMostRecentlyUsedProblems) {
   ProblemCache cache(2, 1);
   const problem::ProblemSpec a = SpecWithDuration(10), b = SpecWithDuration(20), c = SpecWithDuration(30);
-  const std::string ha = wire::ProblemSpecHash(a), hb = wire::ProblemSpecHash(b), hc = wire::ProblemSpecHash(c);
+  const std::string ha = problem::ProblemSpecHash(a), hb = problem::ProblemSpecHash(b), hc = problem::ProblemSpecHash(c);
   bool created = false;
   auto first = cache.Insert(ha, a, &created);
   ASSERT_TRUE(first.ok()) << first.status();
@@ -42,9 +42,9 @@ TEST(ProblemCache, AnEvictedProblemInUseLivesOnUntilReleased) {
   ProblemCache cache(1, 1);
   const problem::ProblemSpec a = SpecWithDuration(10), b = SpecWithDuration(20);
   bool created = false;
-  std::shared_ptr<const CachedProblem> in_use = *cache.Insert(wire::ProblemSpecHash(a), a, &created);
-  ASSERT_TRUE(cache.Insert(wire::ProblemSpecHash(b), b, &created).ok());
-  EXPECT_EQ(cache.Find(wire::ProblemSpecHash(a)), nullptr);
+  std::shared_ptr<const CachedProblem> in_use = *cache.Insert(problem::ProblemSpecHash(a), a, &created);
+  ASSERT_TRUE(cache.Insert(problem::ProblemSpecHash(b), b, &created).ok());
+  EXPECT_EQ(cache.Find(problem::ProblemSpecHash(a)), nullptr);
   EXPECT_EQ(in_use->evaluator->spec().env.duration, 10);
   EXPECT_EQ(in_use.use_count(), 1);
 }

@@ -16,7 +16,7 @@
 #include "common/policy/architecture.h"
 #include "common/problem/local/local_evaluator.h"
 #include "common/wire/candidate_proto.h"
-#include "common/wire/problem_spec_hash.h"
+#include "common/problem/problem_spec_hash.h"
 #include "common/wire/problem_spec_proto.h"
 #include "google/protobuf/descriptor.pb.h"
 #include "grpcpp/client_context.h"
@@ -54,7 +54,7 @@ v1::EvaluateRequest MakeRequest(const ProblemSpec& spec, const Eigen::MatrixXd& 
                                 const std::function<std::vector<uint64_t>(int)>& seeds_of) {
   v1::EvaluateRequest request;
   request.set_protocol_version(v1::PROTOCOL_VERSION);
-  request.set_problem_hash(wire::ProblemSpecHash(spec));
+  request.set_problem_hash(problem::ProblemSpecHash(spec));
   *request.mutable_problem() = wire::ProblemSpecToProto(spec);
   for (int i = 0; i < decisions.rows(); ++i) wire::AddCandidate(100 + i, decisions, i, seeds_of(i), &request);
   return request;
@@ -64,7 +64,10 @@ class WorkerProcessTest : public BinaryTest {
  protected:
   void SetUp() override {
     BinaryTest::SetUp();
-    address_ = worker_.Start(Path("worker.log"), {"--threads", "2"});
+    // A long --grace: the SIGTERM test's batch takes 20 s and more on a loaded
+    // machine, and what it checks is that the batch is finished, not how long
+    // the default grace is.
+    address_ = worker_.Start(Path("worker.log"), {"--threads", "2", "--grace", "300"});
     ASSERT_FALSE(address_.empty()) << "the worker did not say where it listens:\n" << worker_.Stderr();
     channel_ = Connect(address_);
     stub_ = v1::Worker::NewStub(channel_);
@@ -177,7 +180,7 @@ TEST_F(WorkerProcessTest, OtherProtocolVersionOrProblemIsFailedPrecondition) {
   v1::EvaluateRequest version = MakeRequest(spec_, decisions, seeds);
   version.set_protocol_version(2);
   v1::EvaluateRequest mismatch = MakeRequest(spec_, decisions, seeds);
-  mismatch.set_problem_hash(wire::ProblemSpecHash(other));
+  mismatch.set_problem_hash(problem::ProblemSpecHash(other));
   v1::EvaluateRequest unknown = MakeRequest(other, decisions, seeds);
   unknown.clear_problem();
 
@@ -186,9 +189,9 @@ TEST_F(WorkerProcessTest, OtherProtocolVersionOrProblemIsFailedPrecondition) {
     std::string message;
   } cases[] = {
       {&version, "protocol_version = 2: this worker speaks version 1"},
-      {&mismatch, "problem_hash " + wire::ProblemSpecHash(other) + " does not match the problem sent, whose hash is " +
-                      wire::ProblemSpecHash(spec_)},
-      {&unknown, "problem_hash " + wire::ProblemSpecHash(other) + " is not known to this worker: resend with the problem"},
+      {&mismatch, "problem_hash " + problem::ProblemSpecHash(other) + " does not match the problem sent, whose hash is " +
+                      problem::ProblemSpecHash(spec_)},
+      {&unknown, "problem_hash " + problem::ProblemSpecHash(other) + " is not known to this worker: resend with the problem"},
   };
   for (const auto& c : cases) {
     v1::EvaluateResponse response;

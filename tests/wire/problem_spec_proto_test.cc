@@ -7,14 +7,16 @@
 #include <string>
 #include <vector>
 
-#include "common/wire/problem_spec_hash.h"
+#include "common/problem/problem_spec_hash.h"
 #include "gtest/gtest.h"
 #include "tests/problem/test_problem.h"
 
 namespace neuroaction::wire {
 namespace {
 
+using problem::CanonicalProblemSpecBytes;
 using problem::ProblemSpec;
+using problem::ProblemSpecHash;
 using problem::testing::DefaultSpec;
 
 // Round-trips through bytes on the wire, as a worker receives it.
@@ -125,22 +127,6 @@ TEST(ProblemSpecProto, UnsetOptionalsStayUnset) {
   received = ThroughTheWire(spec);
   ASSERT_TRUE(received.ok()) << received.status();
   EXPECT_EQ(received->env.initial_lane_id, std::optional<int>(0));
-}
-
-// The hash is pinned: a change of the canonical encoding (or of the default
-// problem) must be deliberate, since run stores and caches key on it.
-TEST(ProblemSpecHash, DefaultProblemHashIsStable) {
-  EXPECT_EQ(ProblemSpecHash(DefaultSpec()), "fnv1a64:a3223be31ffad018");
-  const std::string bytes = CanonicalProblemSpecBytes(DefaultSpec());
-  EXPECT_EQ(bytes.substr(0, 4 + 25), std::string("\x19\0\0\0neuroaction.ProblemSpec/1", 29));
-}
-
-TEST(ProblemSpecHash, DistinguishesMinusZeroFromZero) {
-  ProblemSpec positive = DefaultSpec();
-  ProblemSpec negative = DefaultSpec();
-  positive.env.lane_change_reward = 0.0;
-  negative.env.lane_change_reward = -0.0;
-  EXPECT_NE(ProblemSpecHash(positive), ProblemSpecHash(negative));
 }
 
 struct BadMessage {

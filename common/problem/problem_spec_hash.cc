@@ -1,4 +1,4 @@
-#include "common/wire/problem_spec_hash.h"
+#include "common/problem/problem_spec_hash.h"
 
 #include <bit>
 #include <cstdint>
@@ -7,11 +7,12 @@
 #include <string>
 #include <string_view>
 
+#include "absl/strings/str_cat.h"
 #include "common/highway/config.h"
 #include "common/policy/architecture.h"
 #include "common/problem/objectives.h"
 
-namespace neuroaction::wire {
+namespace neuroaction::problem {
 namespace {
 
 // Appends the canonical encodings of problem_spec_hash.h.
@@ -47,7 +48,7 @@ class CanonicalWriter {
 
 }  // namespace
 
-std::string CanonicalProblemSpecBytes(const problem::ProblemSpec& spec) {
+std::string CanonicalProblemSpecBytes(const ProblemSpec& spec) {
   CanonicalWriter out;
   out.Str("neuroaction.ProblemSpec/1");
   const highway::EnvConfig& env = spec.env;
@@ -95,12 +96,12 @@ std::string CanonicalProblemSpecBytes(const problem::ProblemSpec& spec) {
   out.Str(policy::ActivationName(spec.architecture.activation));
   out.I32(spec.architecture.action_count);
 
-  out.Str(problem::ObjectiveScalingName(spec.scaling));
+  out.Str(ObjectiveScalingName(spec.scaling));
   out.Bool(spec.stochastic_actions);
   return out.Take();
 }
 
-std::string ProblemSpecHash(const problem::ProblemSpec& spec) {
+std::string ProblemSpecHash(const ProblemSpec& spec) {
   uint64_t hash = 0xcbf29ce484222325ull;
   for (char byte : CanonicalProblemSpecBytes(spec)) {
     hash ^= static_cast<uint8_t>(byte);
@@ -111,4 +112,12 @@ std::string ProblemSpecHash(const problem::ProblemSpec& spec) {
   return text;
 }
 
-}  // namespace neuroaction::wire
+absl::Status CheckSameProblem(const ProblemSpec& expected, const ProblemSpec& evaluated, absl::string_view context) {
+  const std::string expected_hash = ProblemSpecHash(expected);
+  const std::string evaluated_hash = ProblemSpecHash(evaluated);
+  if (expected_hash == evaluated_hash) return absl::OkStatus();
+  return absl::InvalidArgumentError(absl::StrCat(context, ": the evaluator's problem ", evaluated_hash,
+                                                 " differs from the run's ", expected_hash));
+}
+
+}  // namespace neuroaction::problem

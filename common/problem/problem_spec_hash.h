@@ -35,14 +35,22 @@
 
 #include <string>
 
+#include "absl/status/status.h"
+#include "absl/strings/string_view.h"
 #include "common/problem/problem_spec.h"
 
-namespace neuroaction::wire {
+namespace neuroaction::problem {
 
 // The canonical encoding above.
-std::string CanonicalProblemSpecBytes(const problem::ProblemSpec& spec);
+std::string CanonicalProblemSpecBytes(const ProblemSpec& spec);
 
 // "fnv1a64:0123456789abcdef".
-std::string ProblemSpecHash(const problem::ProblemSpec& spec);
+std::string ProblemSpecHash(const ProblemSpec& spec);
 
-}  // namespace neuroaction::wire
+// OK when `evaluated` is the same problem as `expected` (equal hashes), else
+// INVALID_ARGUMENT "<context>: the evaluator's problem <hash> differs from the
+// run's <hash>": the one comparison of problems, so an evaluator (local or
+// remote) can never score a run on another problem unnoticed.
+absl::Status CheckSameProblem(const ProblemSpec& expected, const ProblemSpec& evaluated, absl::string_view context);
+
+}  // namespace neuroaction::problem
