@@ -11,6 +11,7 @@
 #include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
 #include "common/problem/objectives.h"
+#include "common/problem/problem_spec_hash.h"
 #include "google/protobuf/io/coded_stream.h"
 #include "google/protobuf/io/zero_copy_stream_impl_lite.h"
 
@@ -28,6 +29,7 @@ std::string SchemaSql() {
       "CREATE TABLE run ("
       " id INTEGER PRIMARY KEY CHECK (id = 1),"
       " config TEXT NOT NULL,"
+      " problem_hash TEXT NOT NULL,"
       " algorithm TEXT NOT NULL,"
       " seed TEXT NOT NULL,"
       " episodes_per_evaluation INTEGER NOT NULL,"
@@ -181,13 +183,14 @@ absl::StatusOr<std::unique_ptr<SqliteRunStore>> SqliteRunStore::Create(const std
       }
       absl::StatusOr<SqliteStatement> insert = (*database)->Prepare(
           absl::StrCat(
-              "INSERT INTO run (id, config, algorithm, seed, episodes_per_evaluation, records_episodes, state, "
-              "created_at, updated_at) VALUES (1, ?, ?, ?, ?, ?, 'created', ",
+              "INSERT INTO run (id, config, problem_hash, algorithm, seed, episodes_per_evaluation, records_episodes, "
+              "state, created_at, updated_at) VALUES (1, ?, ?, ?, ?, ?, ?, 'created', ",
               kNow, ", ", kNow, ")"),
           "recording the experiment");
       if (!insert.ok()) return insert.status();
       return Row(*insert)
           .Text(config)
+          .Text(problem::ProblemSpecHash(settings.problem))
           .Text(settings.algorithm)
           .Text(absl::StrCat(settings.seed))
           .Int(settings.episodes_per_evaluation)
@@ -227,7 +230,7 @@ absl::StatusOr<std::unique_ptr<SqliteRunStore>> SqliteRunStore::Open(const std::
   if (absl::Status s = Configure(db); !s.ok()) return s;
 
   absl::StatusOr<SqliteStatement> run =
-      db.Prepare("SELECT config, records_episodes FROM run WHERE id = 1", "reading the experiment");
+      db.Prepare("SELECT config, records_episodes, problem_hash FROM run WHERE id = 1", "reading the experiment");
   if (!run.ok()) return run.status();
   absl::StatusOr<bool> row = run->Step();
   if (!row.ok()) return row.status();
@@ -240,6 +243,16 @@ absl::StatusOr<std::unique_ptr<SqliteRunStore>> SqliteRunStore::Open(const std::
     return absl::DataLossError(absl::StrCat(path, " (run.config): ", settings.status().message()));
   }
   const bool records_episodes = run->Int(1) != 0;
+  // The config is resolved again by this build; if its defaults or its
+  // reading of a key changed since the run started, continuing would mix two
+  // problems in one run.
+  const std::string recorded_problem = run->Text(2);
+  if (const std::string resolved_problem = problem::ProblemSpecHash(settings->problem);
+      resolved_problem != recorded_problem) {
+    return absl::FailedPreconditionError(absl::StrCat(
+        path, ": the run was started on problem ", recorded_problem, " but this coordinator reads its config as problem ",
+        resolved_problem, ": continue it with the NeuroAction version that started it"));
+  }
 
   std::unique_ptr<SqliteRunStore> store(
       new SqliteRunStore(*std::move(database), *std::move(settings), records_episodes));

@@ -30,7 +30,7 @@ class SqliteRunStore final : public RunStore {
  public:
   // PRAGMA user_version of the schema this code writes and reads.
   // 2: episodes.lane_changes.
-  static constexpr int kSchemaVersion = 2;
+  static constexpr int kSchemaVersion = 3;
   // PRAGMA application_id of every run store ("NArs").
   static constexpr int kApplicationId = 0x4e417273;
 

@@ -16,6 +16,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
 #include "common/policy/architecture.h"
+#include "common/problem/problem_spec_hash.h"
 #include "common/problem/seed_derivation.h"
 #include "coordinator/sqlite_database.h"
 #include "google/protobuf/util/message_differencer.h"
@@ -191,11 +192,27 @@ TEST_F(SqliteRunStoreTest, OpenRefusesWhatIsNotARunStoreOfThisVersion) {
   fs::remove(path_);
 
   ASSERT_NE(Create(), nullptr);
-  Execute("PRAGMA user_version = 3");
+  Execute("PRAGMA user_version = 4");
   const absl::Status newer = SqliteRunStore::Open(path_).status();
   EXPECT_EQ(newer.code(), absl::StatusCode::kFailedPrecondition);
   EXPECT_EQ(std::string(newer.message()),
-            absl::StrCat(path_, ": run store schema version 3, this coordinator reads version 2"));
+            absl::StrCat(path_, ": run store schema version 4, this coordinator reads version 3"));
+}
+
+// A run is continued only on the problem it started on: the store keeps the
+// problem's content hash, and a config this build resolves to another
+// problem (changed defaults, another reading of a key) is refused.
+TEST_F(SqliteRunStoreTest, OpenRefusesARunWhoseConfigNowResolvesToAnotherProblem) {
+  ASSERT_NE(Create(), nullptr);
+  EXPECT_EQ(Query("SELECT problem_hash FROM run", 1)[0][0], problem::ProblemSpecHash(settings_.problem));
+  Execute("UPDATE run SET problem_hash = 'fnv1a64:0000000000000000'");
+  const absl::Status changed = SqliteRunStore::Open(path_).status();
+  EXPECT_EQ(changed.code(), absl::StatusCode::kFailedPrecondition);
+  EXPECT_EQ(std::string(changed.message()),
+            absl::StrCat(path_, ": the run was started on problem fnv1a64:0000000000000000 but this coordinator reads "
+                                "its config as problem ",
+                         problem::ProblemSpecHash(settings_.problem),
+                         ": continue it with the NeuroAction version that started it"));
 }
 
 TEST_F(SqliteRunStoreTest, StartRecordsThePopulationAndThePlannedGenerations) {
