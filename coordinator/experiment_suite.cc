@@ -13,6 +13,8 @@
 #include "coordinator/experiment_output.h"
 #include "coordinator/experiment_run.h"
 #include "coordinator/morl_pg_run.h"
+#include "coordinator/run_directory.h"
+#include "coordinator/sqlite_run_store.h"
 
 namespace neuroaction::coordinator {
 namespace {
@@ -70,11 +72,28 @@ absl::Status CheckSuiteFile(const Suite& suite, const std::filesystem::path& dir
   return io::WriteFile(path.string(), resolved.dump(2) + "\n");
 }
 
-// What a run leaves to be written.
-struct RunOutcome {
-  ExperimentResult result;
-  nlohmann::ordered_json baseline;  // summary.json's "baseline" block, null for a MOEA run
-};
+// The directory of one of the suite's MOEA runs, an ordinary run directory:
+// the run continued from its last committed generation when an earlier
+// suite was cut short in it (a run store, no summary.json), else a new run.
+// What else is in it was left by an unfinished run of this suite and is
+// overwritten.
+absl::StatusOr<PreparedRun> PrepareSuiteRun(const std::filesystem::path& directory,
+                                            const ExperimentSettings& settings) {
+  std::error_code error;
+  if (!std::filesystem::exists(directory / kRunStoreFileName, error)) {
+    return PrepareNewRun(directory.string(), settings, {.overwrite = true, .store = {}});
+  }
+  ASSIGN_OR_RETURN(PreparedRun resumed, PrepareResumedRun(directory.string()));
+  ASSIGN_OR_RETURN(const nlohmann::json recorded, ResolvedConfigJson(resumed.settings));
+  ASSIGN_OR_RETURN(const nlohmann::json wanted, ResolvedConfigJson(settings));
+  if (recorded != wanted) {
+    return absl::FailedPreconditionError(absl::StrCat(
+        directory.string(), " holds an unfinished run with other settings than this suite's; use another ",
+        "output directory or delete that run"));
+  }
+  return resumed;
+}
+
 
 }  // namespace
 
@@ -112,8 +131,8 @@ absl::Status RunSuite(const Suite& suite, const std::string& directory, const Su
   };
 
   // One run: skipped when complete with the same settings, else executed
-  // through a fresh evaluator and written.
-  using Execute = std::function<absl::StatusOr<RunOutcome>(problem::Evaluator&)>;
+  // (and its files written) by `execute`.
+  using Execute = std::function<absl::StatusOr<ExperimentResult>(const std::filesystem::path&)>;
   auto run_one = [&](const std::string& run, const ExperimentSettings& settings,
                      const nlohmann::json* baseline_settings, const Execute& execute) -> absl::Status {
     ASSIGN_OR_RETURN(const std::optional<nlohmann::json> summary, CompletedSummary(root / run));
@@ -124,15 +143,13 @@ absl::Status RunSuite(const Suite& suite, const std::string& directory, const Su
       report(progress, run);
       return absl::OkStatus();
     }
-    ASSIGN_OR_RETURN(const std::unique_ptr<problem::Evaluator> evaluator, options.make_evaluator(settings.problem));
-    absl::StatusOr<RunOutcome> outcome = execute(*evaluator);
-    if (!outcome.ok()) return absl::Status(outcome.status().code(), absl::StrCat(run, ": ", outcome.status().message()));
-    RETURN_IF_ERROR(WriteExperimentOutput(settings, outcome->result, (root / run).string(), outcome->baseline));
+    absl::StatusOr<ExperimentResult> result = execute(root / run);
+    if (!result.ok()) return absl::Status(result.status().code(), absl::StrCat(run, ": ", result.status().message()));
     SuiteProgress progress;
-    progress.hv_train = outcome->result.hv_train;
-    progress.hv_test = outcome->result.hv_test;
-    progress.front_size = static_cast<int>(outcome->result.front.size());
-    progress.run_seconds = outcome->result.wall_seconds;
+    progress.hv_train = result->hv_train;
+    progress.hv_test = result->hv_test;
+    progress.front_size = static_cast<int>(result->front.size());
+    progress.run_seconds = result->wall_seconds;
     report(progress, run);
     return absl::OkStatus();
   };
@@ -140,26 +157,32 @@ absl::Status RunSuite(const Suite& suite, const std::string& directory, const Su
   for (int k = 0; k < suite.runs; ++k) {
     for (const SuiteAlgorithm& algorithm : suite.algorithms) {
       const ExperimentSettings settings = ForRun(algorithm.settings, suite, k);
-      absl::Status status =
-          run_one(SuiteRunDirectory(algorithm, k), settings, nullptr,
-                  [&](problem::Evaluator& evaluator) -> absl::StatusOr<RunOutcome> {
-                    ASSIGN_OR_RETURN(ExperimentResult result, RunExperiment(settings, evaluator));
-                    return RunOutcome{std::move(result), nullptr};
-                  });
+      absl::Status status = run_one(
+          SuiteRunDirectory(algorithm, k), settings, nullptr,
+          [&](const std::filesystem::path& directory) -> absl::StatusOr<ExperimentResult> {
+            ASSIGN_OR_RETURN(PreparedRun run, PrepareSuiteRun(directory, settings));
+            ASSIGN_OR_RETURN(const std::unique_ptr<problem::Evaluator> evaluator,
+                             options.make_evaluator(settings.problem));
+            return RunInDirectory(run, *evaluator);
+          });
       if (!status.ok()) return status;
     }
     if (!suite.baseline) continue;
     const SuiteBaseline& baseline = *suite.baseline;
     const ExperimentSettings settings = ForRun(baseline.settings, suite, k);
     const nlohmann::json baseline_settings(MorlPgSettingsJson(baseline.morl_pg, baseline.network));
-    absl::Status status =
-        run_one(SuiteBaselineDirectory(k), settings, &baseline_settings,
-                [&](problem::Evaluator& evaluator) -> absl::StatusOr<RunOutcome> {
-                  ASSIGN_OR_RETURN(MorlPgRun run,
-                                   RunMorlPg(settings, baseline.morl_pg, evaluator, options.training_threads));
-                  nlohmann::ordered_json record = MorlPgSummary(baseline.morl_pg, baseline.network, run);
-                  return RunOutcome{std::move(run.result), std::move(record)};
-                });
+    // The baseline trains in one go (no generations to checkpoint): a run cut
+    // short starts over.
+    absl::Status status = run_one(
+        SuiteBaselineDirectory(k), settings, &baseline_settings,
+        [&](const std::filesystem::path& directory) -> absl::StatusOr<ExperimentResult> {
+          ASSIGN_OR_RETURN(const std::unique_ptr<problem::Evaluator> evaluator,
+                           options.make_evaluator(settings.problem));
+          ASSIGN_OR_RETURN(MorlPgRun run, RunMorlPg(settings, baseline.morl_pg, *evaluator, options.training_threads));
+          RETURN_IF_ERROR(WriteExperimentOutput(settings, run.result, directory.string(),
+                                                MorlPgSummary(baseline.morl_pg, baseline.network, run)));
+          return std::move(run.result);
+        });
     if (!status.ok()) return status;
   }
   return absl::OkStatus();

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "absl/status/status.h"
 #include "common/io/file.h"
 #include "common/problem/local/local_evaluator.h"
 #include "gtest/gtest.h"
@@ -36,6 +37,22 @@ class CountingEvaluator final : public problem::Evaluator {
   Usage& usage_;
 };
 
+// Lets `calls` batches through, then fails as a lost cluster would.
+class FailingEvaluator final : public problem::Evaluator {
+ public:
+  FailingEvaluator(std::unique_ptr<problem::LocalEvaluator> inner, int calls) : inner_(std::move(inner)), calls_(calls) {}
+  const problem::ProblemSpec& spec() const override { return inner_->spec(); }
+  absl::StatusOr<problem::BatchEvaluation> Evaluate(const Eigen::MatrixXd& decisions, std::span<const uint64_t> seeds,
+                                                    const problem::BatchOptions& options) override {
+    if (calls_-- <= 0) return absl::UnavailableError("no live worker");
+    return inner_->Evaluate(decisions, seeds, options);
+  }
+
+ private:
+  std::unique_ptr<problem::LocalEvaluator> inner_;
+  int calls_;
+};
+
 constexpr char kTinySuite[] = R"({"name": "tiny", "seed": 7, "runs": 2, "algorithms": ["nsga2"],
   "experiment": {"population": 4, "evaluations": 8, "test_seeds": 2},
   "baseline": {"weight_vectors": 3, "batch_episodes": 2}})";
@@ -60,6 +77,15 @@ class ExperimentSuiteTest : public ::testing::Test {
           new CountingEvaluator(problem::LocalEvaluator::Create(spec, 2).value(), usage));
     };
     options.on_progress = [&progress](const SuiteProgress& p) { progress.push_back(p); };
+    return RunSuite(suite, directory_.string(), options);
+  }
+
+  absl::Status RunFailingAfter(const Suite& suite, int calls) {
+    SuiteOptions options;
+    options.make_evaluator = [calls](const problem::ProblemSpec& spec)
+        -> absl::StatusOr<std::unique_ptr<problem::Evaluator>> {
+      return std::unique_ptr<problem::Evaluator>(new FailingEvaluator(problem::LocalEvaluator::Create(spec, 2).value(), calls));
+    };
     return RunSuite(suite, directory_.string(), options);
   }
 
@@ -124,6 +150,40 @@ TEST_F(ExperimentSuiteTest, RunsEveryRunThroughTheGivenEvaluatorsAndResumes) {
   const nlohmann::json after = nlohmann::json::parse(Summary(order[2]));
   EXPECT_EQ(after["front_train"], before["front_train"]);
   EXPECT_EQ(after["front_test"], before["front_test"]);
+}
+
+// Each MOEA run is an ordinary run directory with its run store, so a suite
+// cut short in the middle of a run continues that run from its last
+// committed generation and ends with the files of an uninterrupted suite.
+TEST_F(ExperimentSuiteTest, ARunCutShortContinuesFromItsLastCommittedGeneration) {
+  nlohmann::json config = nlohmann::json::parse(kTinySuite);
+  config.erase("baseline");
+  config["runs"] = 1;
+  config["experiment"]["evaluations"] = 12;  // 3 generations of 4
+  const Suite suite = ParseSuite(config.dump(), "tiny.json", "tiny").value();
+  Usage whole_usage;
+  std::vector<SuiteProgress> progress;
+  ASSERT_TRUE(Run(suite, whole_usage, progress).ok());
+  const std::string run = "runs/nsga2/seed-0";
+  const std::string whole = Summary(run);
+  EXPECT_TRUE(fs::exists(directory_ / run / "run.sqlite"));
+  EXPECT_FALSE(fs::exists(directory_ / run / "run.lock"));  // released when the run ended
+  fs::remove_all(directory_);
+
+  // Two generations pass, the third's batch fails: the suite stops, naming the run.
+  const absl::Status cut = RunFailingAfter(suite, 2);
+  EXPECT_EQ(cut.code(), absl::StatusCode::kUnavailable);
+  EXPECT_NE(cut.message().find(run + ": "), std::string::npos) << cut;
+  EXPECT_FALSE(fs::exists(directory_ / run / "summary.json"));
+
+  Usage resumed_usage;
+  ASSERT_TRUE(Run(suite, resumed_usage, progress).ok());
+  EXPECT_EQ(resumed_usage.episodes,
+            whole_usage.episodes - 2 * 8);  // generations 1 and 2 (8 candidates x 2 episodes) are not redone
+  const nlohmann::json a = nlohmann::json::parse(whole), b = nlohmann::json::parse(Summary(run));
+  for (const char* key : {"front_train", "front_test", "hv_train", "hv_test", "evaluations"}) {
+    EXPECT_EQ(b[key], a[key]) << key;
+  }
 }
 
 TEST_F(ExperimentSuiteTest, RefusesToMixStudiesInOneDirectory) {
