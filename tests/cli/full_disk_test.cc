@@ -138,13 +138,20 @@ TEST_F(FullDisk, CoordinatorExitsOneNamingTheFileAndLeavesNoSummary) {
 // run directory either complete (summary.json beside all of its files,
 // whole) or without summary.json; no empty file anywhere.
 TEST_F(FullDisk, SuiteStopsNamingTheFileAndLeavesOnlyCompleteRunsWithSummaries) {
-  // The smoke suite writes about 95 pages; 48 hold its first runs only.
-  SKIP_UNLESS_MOUNTED(48 * 4096);
+  // The smoke suite writes about 1.5 MB (each MOEA run's run.sqlite about
+  // 300 KB, its write-ahead log more while it runs); 1 MiB holds its first
+  // run only.
+  SKIP_UNLESS_MOUNTED(1024 * 1024);
   const fs::path out = disk() / "smoke";
   const CommandResult run = RunTool("experiment --suite smoke --out " + out.string() + " --local-workers 1");
   EXPECT_EQ(run.exit_code, 1) << run.err;
-  EXPECT_THAT(run.err, HasSubstr(": No space left on device\n"));
-  EXPECT_THAT(run.err, HasSubstr("cannot write '" + out.string() + "/"));
+  // Whichever file meets the full disk is named: an output file, or the run
+  // store in the middle of a generation's commit (SQLite's own words).
+  EXPECT_THAT(run.err, ::testing::AnyOf(HasSubstr("cannot write '" + out.string() + "/"),
+                                        HasSubstr("/run.sqlite: ")))
+      << run.err;
+  EXPECT_THAT(run.err, ::testing::AnyOf(HasSubstr(": No space left on device\n"), HasSubstr(": database or disk is full")))
+      << run.err;
   int complete = 0;
   int incomplete = 0;
   for (const std::string group : {"runs/nsga2", "runs/moead", "baseline/morl-pg"}) {
