@@ -99,7 +99,8 @@ absl::StatusOr<std::string> SerializeDeterministically(const neuroaction::proto:
 // The connection settings of every store: WAL (readers never block the
 // commit, a commit is one sequential append) and synchronous=FULL (the WAL
 // is synced at every commit, so a committed generation survives a power
-// cut, at one fsync per generation). A live reader (a user's sqlite3, a
+// cut, at one fsync per generation; SQLite keeps run.sqlite whole itself, so
+// it is not written through io::WriteFile). A live reader (a user's sqlite3, a
 // test polling the store) can hold the lock briefly; wait for it instead of
 // failing. The wait is set first: switching to WAL needs the exclusive lock,
 // and a reader that opened the new file a moment earlier holds a shared one.

@@ -27,6 +27,13 @@ absl::Status PrepareDirectory(const std::string& out_dir) {
     return absl::FailedPreconditionError(absl::StrCat("cannot create output directory '", out_dir,
                                                       "': ", error ? error.message() : "not a directory"));
   }
+  // strip.png is written last: gone first, so that it stands only beside
+  // the complete set of frames it shows.
+  fs::remove(EpisodeStripPath(out_dir), error);
+  if (error) {
+    return absl::FailedPreconditionError(
+        absl::StrCat("cannot remove the old strip '", EpisodeStripPath(out_dir), "': ", error.message()));
+  }
   static const std::regex kFrameName("frame_[0-9]+\\.png");
   for (const fs::directory_entry& entry : fs::directory_iterator(out_dir, error)) {
     if (entry.is_regular_file() && std::regex_match(entry.path().filename().string(), kFrameName)) {

@@ -2,7 +2,9 @@
 // scene), frame_001.png after the first step, ... until the episode
 // terminates or truncates or the actions run out, plus strip.png, all frames
 // in one frame strip (see frame_strip.h for its layout) captioned with the
-// step, time, action and reward.
+// step, time, action and reward. strip.png is written last and an old one
+// removed first (with the old frames), so it stands only beside the whole
+// episode's frames.
 #pragma once
 
 #include <cstdint>

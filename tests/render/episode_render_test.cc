@@ -135,6 +135,16 @@ TEST(RenderEpisode, RemovesStaleFramesButNothingElse) {
   EXPECT_EQ(CountFrames(dir), 2);
 }
 
+TEST(RenderEpisode, AnEpisodeThatFailsLeavesNoStrip) {
+  const std::string dir = testing::FreshDirectory("episode_failed");
+  fs::create_directories(dir);
+  std::ofstream(EpisodeStripPath(dir)) << "the strip of an earlier episode";
+  const absl::Status status = RenderEpisode(highway::EnvConfig{}, 0, {1, 99}, dir);
+  EXPECT_EQ(status.code(), absl::StatusCode::kInvalidArgument) << status;
+  EXPECT_EQ(CountFrames(dir), 2);  // frames 0 and 1, whole; no strip beside them
+  EXPECT_FALSE(fs::exists(EpisodeStripPath(dir)));
+}
+
 TEST(RenderEpisode, UnwritableDirectoryIsAnErrorNamingIt) {
   const std::string base = testing::FreshDirectory("episode_unwritable");
   fs::create_directories(base);
