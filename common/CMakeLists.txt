@@ -3,7 +3,7 @@
 #   status    abseil (Status macros)
 #   io        abseil, nlohmann_json, zlib (files, bounded JSON, gzip)
 #   random    nothing else (the portable generators and draws)
-#   metrics   Eigen, abseil (hypervolume, indicators, statistics)
+#   metrics   Eigen, abseil, io (hypervolume, indicators, statistics, the hv/stats text files)
 #   policy    random, io (safetensors files), Eigen, abseil
 #   highway   random, Eigen (the simulator)
 #   moea      metrics, random, io, status, proto messages

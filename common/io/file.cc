@@ -75,9 +75,35 @@ absl::StatusOr<std::string> ReadRegularFile(const std::string& path, uint64_t li
   return contents;
 }
 
-// Inflates gzip data (one member or several concatenated, as gzip writes
-// them) chunk by chunk, giving up once the output passes `limit`.
-absl::StatusOr<std::string> Inflate(const std::string& path, const std::string& compressed, uint64_t limit) {
+// A full disk, a quota or a file size limit, whatever the step.
+absl::StatusCode CodeOf(int error, absl::StatusCode otherwise) {
+  return error == ENOSPC || error == EDQUOT || error == EFBIG ? absl::StatusCode::kResourceExhausted : otherwise;
+}
+
+absl::Status WriteError(const std::string& path, int error, absl::StatusCode otherwise) {
+  return absl::Status(CodeOf(error, otherwise), absl::StrCat("cannot write '", path, "': ", std::strerror(error)));
+}
+
+// Makes a rename into the directory of `path` durable. Filesystems that
+// cannot sync a directory (EINVAL) are left as they are.
+absl::Status SyncDirectoryOf(const std::string& path) {
+  const std::string directory = std::filesystem::path(path).parent_path().string();
+  const int fd = ::open(directory.empty() ? "." : directory.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return absl::OkStatus();  // a directory one may write but not read
+  const int synced = ::fsync(fd);
+  const int error = errno;
+  ::close(fd);
+  if (synced != 0 && error != EINVAL) {
+    return absl::Status(CodeOf(error, absl::StatusCode::kDataLoss),
+                        absl::StrCat("cannot sync the directory of '", path, "': ", std::strerror(error)));
+  }
+  return absl::OkStatus();
+}
+
+}  // namespace
+
+absl::StatusOr<std::string> InflateGzip(absl::string_view compressed, absl::string_view source, uint64_t limit) {
+  const std::string path(source);
   if (compressed.size() < 2 || static_cast<unsigned char>(compressed[0]) != 0x1f ||
       static_cast<unsigned char>(compressed[1]) != 0x8b) {
     return absl::InvalidArgumentError(absl::StrCat("'", path, "' is not a gzip file (its name ends in .gz)"));
@@ -121,38 +147,11 @@ absl::StatusOr<std::string> Inflate(const std::string& path, const std::string& 
   return contents;
 }
 
-// A full disk, a quota or a file size limit, whatever the step.
-absl::StatusCode CodeOf(int error, absl::StatusCode otherwise) {
-  return error == ENOSPC || error == EDQUOT || error == EFBIG ? absl::StatusCode::kResourceExhausted : otherwise;
-}
-
-absl::Status WriteError(const std::string& path, int error, absl::StatusCode otherwise) {
-  return absl::Status(CodeOf(error, otherwise), absl::StrCat("cannot write '", path, "': ", std::strerror(error)));
-}
-
-// Makes a rename into the directory of `path` durable. Filesystems that
-// cannot sync a directory (EINVAL) are left as they are.
-absl::Status SyncDirectoryOf(const std::string& path) {
-  const std::string directory = std::filesystem::path(path).parent_path().string();
-  const int fd = ::open(directory.empty() ? "." : directory.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (fd < 0) return absl::OkStatus();  // a directory one may write but not read
-  const int synced = ::fsync(fd);
-  const int error = errno;
-  ::close(fd);
-  if (synced != 0 && error != EINVAL) {
-    return absl::Status(CodeOf(error, absl::StatusCode::kDataLoss),
-                        absl::StrCat("cannot sync the directory of '", path, "': ", std::strerror(error)));
-  }
-  return absl::OkStatus();
-}
-
-}  // namespace
-
 absl::StatusOr<std::string> ReadFile(absl::string_view path_view, const ReadLimits& limits) {
   const std::string path(path_view);
   absl::StatusOr<std::string> contents = ReadRegularFile(path, limits.max_file_bytes);
   if (!contents.ok() || !absl::EndsWith(path, ".gz")) return contents;
-  return Inflate(path, *contents, limits.max_decompressed_bytes);
+  return InflateGzip(*contents, path, limits.max_decompressed_bytes);
 }
 
 absl::Status WriteFile(absl::string_view path_view, absl::string_view contents) {

@@ -26,6 +26,12 @@ struct ReadLimits {
 
 absl::StatusOr<std::string> ReadFile(absl::string_view path, const ReadLimits& limits = {});
 
+// Inflates gzip data (one member or several concatenated, as gzip writes
+// them) chunk by chunk, giving up once the output passes `limit`: what
+// ReadFile does to a .gz file's bytes, for bytes that come from elsewhere.
+// Errors name `source` (the file the bytes came from).
+absl::StatusOr<std::string> InflateGzip(absl::string_view compressed, absl::string_view source, uint64_t limit);
+
 // Every file NeuroAction writes goes through WriteFile, but for two that
 // must stay the inode they are: the run store, run.sqlite (SQLite journals
 // and syncs its own writes), and run.lock (the flock'ed holder note). The

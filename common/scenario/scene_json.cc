@@ -331,7 +331,12 @@ json StepRecord(const highway::Env& env, const highway::StepResult& result, int 
 }
 
 absl::StatusOr<Scenario> LoadScenario(const std::string& path) {
-  NA_ASSIGN_OR_RETURN(document, io::ReadJsonFile(path));
+  NA_ASSIGN_OR_RETURN(text, io::ReadFile(path));
+  return ParseScenario(text, path);
+}
+
+absl::StatusOr<Scenario> ParseScenario(absl::string_view text, const std::string& path) {
+  NA_ASSIGN_OR_RETURN(document, io::ParseJson(text, path));
   const Field root{document, ""};
   if (absl::Status s = root.ExpectObject(); !s.ok()) {
     return absl::InvalidArgumentError(absl::StrCat(path, ": expected a scenario object"));

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
+#include "absl/strings/string_view.h"
 #include "common/highway/config.h"
 #include "common/highway/env.h"
 #include "common/highway/scene.h"
@@ -33,6 +34,11 @@ struct Scenario {
   std::vector<int> actions;
 };
 
+// The scenario in `text` (a scenario file's contents, already inflated);
+// errors begin with `source`, the file's name.
+absl::StatusOr<Scenario> ParseScenario(absl::string_view text, const std::string& source);
+
+// ParseScenario of the file at `path` (.gz inflated), read with io::ReadFile's caps.
 absl::StatusOr<Scenario> LoadScenario(const std::string& path);
 
 // Plays `actions` from `initial` and returns {"steps": [...]} in the golden schema.

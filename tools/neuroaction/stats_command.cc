@@ -3,8 +3,6 @@
 // one number a line in shortest round-trip form, in this order:
 //   median(A), IQR(A), median(B), IQR(B), two-sided Wilcoxon rank-sum p
 // with R's definitions (median(), IQR() = type-7 quartiles, wilcox.test()).
-#include <charconv>
-#include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -12,17 +10,14 @@
 #include "absl/flags/flag.h"
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
-#include "absl/strings/ascii.h"
-#include "absl/strings/str_cat.h"
-#include "absl/strings/str_split.h"
 #include "absl/strings/string_view.h"
 #include "tools/neuroaction/commands.h"
 #include "tools/neuroaction/flags.h"
 #include "common/cli/command_line.h"
-#include "common/io/excerpt.h"
 #include "common/io/file.h"
 #include "common/metrics/number_format.h"
 #include "common/metrics/rank_sum_test.h"
+#include "common/metrics/sample_text.h"
 #include "common/metrics/sample_statistics.h"
 
 namespace neuroaction::cli {
@@ -30,38 +25,10 @@ namespace {
 
 constexpr char kUsage[] = "usage: neuroaction stats --a FILE --b FILE";
 
-// Besides the file reader's 64 MiB: more numbers than this in one sample is
-// not a sample of independent runs.
-constexpr size_t kMaxSample = 1'000'000;
-
-bool ParseFiniteNumber(absl::string_view text, double* value) {
-  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
-  if (text.empty()) return false;
-  const std::from_chars_result result = std::from_chars(text.data(), text.data() + text.size(), *value);
-  return result.ec == std::errc() && result.ptr == text.data() + text.size() && std::isfinite(*value);
-}
-
 absl::StatusOr<std::vector<double>> ReadSample(const std::string& path) {
   absl::StatusOr<std::string> contents = io::ReadFile(path);
   if (!contents.ok()) return contents.status();
-  std::vector<double> sample;
-  const std::vector<absl::string_view> lines = absl::StrSplit(*contents, '\n');
-  for (size_t line = 0; line < lines.size(); ++line) {
-    const absl::string_view text = absl::StripAsciiWhitespace(lines[line]);
-    if (text.empty()) continue;
-    double value = 0.0;
-    if (!ParseFiniteNumber(text, &value)) {
-      return absl::InvalidArgumentError(
-          absl::StrCat("'", path, "' line ", line + 1, ": '", io::Excerpt(text), "' is not a finite number"));
-    }
-    if (sample.size() == kMaxSample) {
-      return absl::InvalidArgumentError(absl::StrCat("'", path, "' line ", line + 1, ": more than ", kMaxSample,
-                                                     " numbers; at most ", kMaxSample, " are read"));
-    }
-    sample.push_back(value);
-  }
-  if (sample.empty()) return absl::InvalidArgumentError(absl::StrCat("'", path, "' holds no numbers"));
-  return sample;
+  return metrics::ParseSample(*contents, path);
 }
 
 }  // namespace
