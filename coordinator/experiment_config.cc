@@ -213,7 +213,28 @@ absl::StatusOr<problem::ObjectiveScaling> ResolveScaling(const ExperimentConfig&
   return scaling;
 }
 
+// noise_handling: "none" (absent), "reevaluate" or "average".
+absl::StatusOr<NoiseHandling> ResolveNoiseHandling(const ExperimentConfig& config) {
+  if (!config.has_noise_handling()) return NoiseHandling::kNone;
+  for (NoiseHandling handling : {NoiseHandling::kNone, NoiseHandling::kReevaluate, NoiseHandling::kAverage}) {
+    if (config.noise_handling() == NoiseHandlingName(handling)) return handling;
+  }
+  return FieldError("noise_handling", Quoted(config.noise_handling()), "\"none\", \"reevaluate\" or \"average\"");
+}
+
 }  // namespace
+
+const char* NoiseHandlingName(NoiseHandling handling) {
+  switch (handling) {
+    case NoiseHandling::kReevaluate:
+      return "reevaluate";
+    case NoiseHandling::kAverage:
+      return "average";
+    case NoiseHandling::kNone:
+      break;
+  }
+  return "none";
+}
 
 absl::StatusOr<ExperimentConfig> ParseExperimentConfig(std::string_view json, std::string_view source) {
   // protobuf's JSON parser has its own, looser rules (it keeps the last of
@@ -278,6 +299,7 @@ absl::StatusOr<ExperimentSettings> ResolveFields(const ExperimentConfig& config)
       settings.reference_point[k] = config.reference_point(k);
     }
   }
+  ASSIGN_OR_RETURN(settings.noise_handling, ResolveNoiseHandling(config));
   RETURN_IF_ERROR(problem::ValidateProblemSpec(settings.problem));
   return settings;
 }
@@ -317,8 +339,10 @@ absl::Status CheckRunMemory(const ExperimentSettings& settings, int threads, con
   const moea::MemoryEstimate algorithm =
       moea::PopulationRunMemory(settings.population, dimension, problem::kObjectiveCount);
   // The batch handed to the evaluator and the saved algorithm state (its
-  // protobuf and serialised bytes): three more population matrices.
-  const double loop = 3.0 * settings.population * static_cast<double>(dimension) * 8;
+  // protobuf and serialised bytes): three more population matrices, four
+  // when the batch also re-evaluates the population.
+  const int copies = settings.noise_handling == NoiseHandling::kNone ? 3 : 4;
+  const double loop = copies * settings.population * static_cast<double>(dimension) * 8;
   // Per thread: the decoded float32 policy, its widest activations, an Env
   // (vehicles and observation).
   int widest = architecture.observation_size;
@@ -331,7 +355,7 @@ absl::Status CheckRunMemory(const ExperimentSettings& settings, int threads, con
       absl::StrCat(population_name, " ", settings.population, " x dimension ", dimension, " (policy ",
                    policy::DescribeArchitecture(architecture), ") on ", threads, threads == 1 ? " thread" : " threads"),
       algorithm.bytes + loop + threads_bytes,
-      absl::StrCat(algorithm.breakdown, "; the loop's batch and saved state: 3 x ", settings.population, " x ",
+      absl::StrCat(algorithm.breakdown, "; the loop's batch and saved state: ", copies, " x ", settings.population, " x ",
                    dimension, " x 8 bytes = ", io::FormatBytes(loop), "; ", threads, " x (policy, activations, Env) = ",
                    io::FormatBytes(threads_bytes)));
 }
@@ -366,6 +390,10 @@ absl::StatusOr<ExperimentConfig> ResolvedConfig(const ExperimentSettings& settin
   // runs stored with them) stay as they were.
   if (settings.objective_set != problem::ObjectiveSet::kPaper) {
     config.set_objective_set(problem::ObjectiveSetName(settings.objective_set));
+  }
+  // Likewise absent for the paper's protocol.
+  if (settings.noise_handling != NoiseHandling::kNone) {
+    config.set_noise_handling(NoiseHandlingName(settings.noise_handling));
   }
   return config;
 }

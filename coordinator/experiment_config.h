@@ -27,6 +27,12 @@ inline constexpr int kDefaultEpisodesPerEvaluation = 2;
 inline constexpr int kDefaultTestSeeds = 100;
 inline constexpr char kDefaultEnvPreset[] = "highway-v0";
 
+// Config field noise_handling (proto/experiment.proto).
+enum class NoiseHandling { kNone, kReevaluate, kAverage };
+
+// "none", "reevaluate", "average".
+const char* NoiseHandlingName(NoiseHandling handling);
+
 struct ExperimentSettings {
   std::string algorithm;
   // As configured; absent fields mean the algorithm's published defaults.
@@ -44,6 +50,8 @@ struct ExperimentSettings {
   // What the MOEA optimises; the reference point has one value per objective.
   problem::ObjectiveSet objective_set = problem::ObjectiveSet::kPaper;
   Eigen::VectorXd reference_point = Eigen::VectorXd::Zero(problem::kObjectiveCount);
+  // Whether survivors are re-evaluated every generation (GenerationLoop).
+  NoiseHandling noise_handling = NoiseHandling::kNone;
 };
 
 // JSON text -> config. InvalidArgument for malformed JSON, an unknown field

@@ -70,8 +70,12 @@ absl::Status RunToEnd(const ExperimentSettings& settings, problem::Evaluator& ev
   }
   spdlog::info("{}: population {} (requested {}), {} generations = {} of {} evaluations, {} episodes each",
                settings.algorithm, (*loop)->population(), settings.population, (*loop)->planned_generations(),
-               (*loop)->planned_generations() * (*loop)->population(), settings.evaluations,
+               (*loop)->planned_evaluations(), settings.evaluations,
                settings.episodes_per_evaluation);
+  if (settings.noise_handling != NoiseHandling::kNone) {
+    spdlog::info("noise handling {}: every generation after the first also re-evaluates the population",
+                 NoiseHandlingName(settings.noise_handling));
+  }
   if (options.resume_from != nullptr) {
     spdlog::info("resuming after generation {} of {}", (*loop)->completed_generations(),
                  (*loop)->planned_generations());
@@ -85,7 +89,7 @@ absl::Status RunToEnd(const ExperimentSettings& settings, problem::Evaluator& ev
     (*loop)->AddObserver(*observer);
   }
 
-  const int64_t resumed_evaluations = (*loop)->completed_generations() * (*loop)->population();
+  const int64_t resumed_evaluations = (*loop)->EvaluationsAfter((*loop)->completed_generations());
   result.generations = (*loop)->completed_generations();
   result.evaluations = resumed_evaluations;
   const double resumed_seconds = (*loop)->history().empty() ? 0.0 : (*loop)->history().back().seconds;
@@ -99,7 +103,7 @@ absl::Status RunToEnd(const ExperimentSettings& settings, problem::Evaluator& ev
     const double seconds = record->seconds - resumed_seconds;
     const double rate =
         seconds > 0 ? static_cast<double>(record->evaluations - resumed_evaluations) / seconds : 0.0;
-    const int64_t remaining = ((*loop)->planned_generations() - record->generation) * (*loop)->population();
+    const int64_t remaining = (*loop)->planned_evaluations() - record->evaluations;
     spdlog::info("generation {}/{}  evaluations {}  hv {:.6g}  front {}  {:.1f} evaluations/s  eta {:.1f} s",
                  record->generation, (*loop)->planned_generations(), record->evaluations, record->hypervolume,
                  record->front_size, rate, rate > 0 ? static_cast<double>(remaining) / rate : 0.0);

@@ -43,6 +43,27 @@ absl::StatusOr<std::unique_ptr<moea::Algorithm>> MakeLoopAlgorithm(const Experim
                                  *initial);
 }
 
+// Whether generation `generation` re-evaluates the population before telling
+// its offspring: with noise handling, all but the first.
+bool Remeasures(const ExperimentSettings& settings, int64_t generation) {
+  return settings.noise_handling != NoiseHandling::kNone && generation > 1;
+}
+
+// Generations the budget pays for (see generation_loop.h).
+int64_t GenerationsWithin(const ExperimentSettings& settings, int population) {
+  if (settings.noise_handling == NoiseHandling::kNone) return settings.evaluations / population;
+  return 1 + (settings.evaluations - population) / (2 * int64_t{population});
+}
+
+// The rows of `evaluation` from `first`, `count` of them (violations only
+// when the objective set has them).
+moea::Evaluations Rows(const problem::SetEvaluation& evaluation, Eigen::Index first, Eigen::Index count) {
+  moea::Evaluations rows;
+  rows.objectives = evaluation.objectives.middleRows(first, count);
+  if (evaluation.violations.size() != 0) rows.constraint_violation = evaluation.violations.segment(first, count);
+  return rows;
+}
+
 }  // namespace
 
 absl::StatusOr<std::unique_ptr<GenerationLoop>> GenerationLoop::Create(const ExperimentSettings& settings,
@@ -70,8 +91,14 @@ GenerationLoop::GenerationLoop(const ExperimentSettings& settings, problem::Eval
       evaluator_(evaluator),
       algorithm_(std::move(algorithm)),
       population_(algorithm_->PopulationSize()),
-      planned_generations_(settings.evaluations / algorithm_->PopulationSize()),
+      planned_generations_(GenerationsWithin(settings, algorithm_->PopulationSize())),
       start_(std::chrono::steady_clock::now()) {}
+
+int64_t GenerationLoop::EvaluationsAfter(int64_t generation) const {
+  if (generation <= 0) return 0;
+  const int64_t remeasuring = settings_.noise_handling == NoiseHandling::kNone ? 0 : generation - 1;
+  return (generation + remeasuring) * population_;
+}
 
 absl::Status GenerationLoop::Restore(const Checkpoint& checkpoint) {
   const neuroaction::proto::AlgorithmState& state = checkpoint.algorithm_state;
@@ -87,11 +114,11 @@ absl::Status GenerationLoop::Restore(const Checkpoint& checkpoint) {
   }
   for (int64_t g = 1; g <= generations; ++g) {
     const GenerationRecord& record = history[static_cast<size_t>(g - 1)];
-    if (record.generation != g || record.evaluations != g * population_ ||
+    if (record.generation != g || record.evaluations != EvaluationsAfter(g) ||
         record.episode_seeds != problem::TrainingSeeds(settings_.seed, g, settings_.episodes_per_evaluation)) {
       return absl::InvalidArgumentError(
           absl::StrCat("history entry ", g - 1, " (generation ", record.generation, ", ", record.evaluations,
-                       " evaluations) is not generation ", g, " of this run (", g * population_,
+                       " evaluations) is not generation ", g, " of this run (", EvaluationsAfter(g),
                        " evaluations, episode seeds of run seed ", settings_.seed, ")"));
     }
   }
@@ -122,33 +149,46 @@ absl::StatusOr<GenerationRecord> GenerationLoop::RunGeneration() {
 
   absl::StatusOr<moea::DecisionMatrix> batch = algorithm_->Ask();
   if (!batch.ok()) return batch.status();
+  // With noise handling the population is re-evaluated after the offspring.
+  const bool remeasure = Remeasures(settings_, record.generation);
+  moea::DecisionMatrix with_population;
+  if (remeasure) {
+    const moea::DecisionMatrix& population = algorithm_->PopulationDecisions();
+    with_population.resize(batch->rows() + population.rows(), batch->cols());
+    with_population << *batch, population;
+  }
+  const moea::DecisionMatrix& evaluated_rows = remeasure ? with_population : *batch;
   problem::BatchOptions options;
   options.include_episodes = problem::NeedsEpisodes(settings_.objective_set) ||
                              std::any_of(observers_.begin(), observers_.end(),
                                          [](const RunObserver* observer) { return observer->wants_episodes(); });
-  absl::StatusOr<problem::BatchEvaluation> evaluated = evaluator_.Evaluate(*batch, record.episode_seeds, options);
+  absl::StatusOr<problem::BatchEvaluation> evaluated = evaluator_.Evaluate(evaluated_rows, record.episode_seeds, options);
   if (!evaluated.ok()) {
     return absl::Status(evaluated.status().code(), absl::StrCat("generation ", record.generation, ": ",
                                                                 evaluated.status().message()));
   }
-  const int64_t first_candidate = algorithm_->EvaluationCount();
+  const int64_t first_candidate = EvaluationsAfter(completed_generations());
   absl::StatusOr<problem::SetEvaluation> in_set = problem::ApplyObjectiveSet(settings_.objective_set, *evaluated);
   if (!in_set.ok()) return in_set.status();
-  moea::Evaluations told;
-  told.objectives = std::move(in_set->objectives);
-  told.constraint_violation = std::move(in_set->violations);
-  if (absl::Status s = algorithm_->Tell(*batch, told); !s.ok()) return s;
+  if (remeasure) {
+    const moea::Evaluations measured = Rows(*in_set, batch->rows(), evaluated_rows.rows() - batch->rows());
+    const moea::Remeasurement rule = settings_.noise_handling == NoiseHandling::kAverage
+                                         ? moea::Remeasurement::kAverage
+                                         : moea::Remeasurement::kReplace;
+    if (absl::Status s = algorithm_->Remeasure(measured, rule); !s.ok()) return s;
+  }
+  if (absl::Status s = algorithm_->Tell(*batch, Rows(*in_set, 0, batch->rows())); !s.ok()) return s;
 
   absl::StatusOr<Front> front = CurrentFront();
   if (!front.ok()) return front.status();
   absl::StatusOr<double> hypervolume = FeasibleFrontHypervolume(*front, settings_.reference_point);
   if (!hypervolume.ok()) return hypervolume.status();
-  record.evaluations = algorithm_->EvaluationCount();
+  record.evaluations = EvaluationsAfter(record.generation);
   record.hypervolume = *hypervolume;
   record.front_size = static_cast<int>(front->rows.size());
   record.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   history_.push_back(record);
-  if (absl::Status s = Report(record, *batch, first_candidate, *evaluated); !s.ok()) return s;
+  if (absl::Status s = Report(record, evaluated_rows, first_candidate, *evaluated); !s.ok()) return s;
   return record;
 }
 

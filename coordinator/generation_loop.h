@@ -11,6 +11,16 @@
 // used) generations and never exceeds the budget (1000 / 50 = 20; with 45
 // vectors, 22 generations = 990 evaluations).
 //
+// Noise handling (settings.noise_handling, "reevaluate" or "average"): every
+// generation after the first evaluates its offspring and then the current
+// population in one batch on its seeds, hands the population's new values
+// to Algorithm::Remeasure (kReplace or kAverage) and tells the offspring, so
+// environmental selection compares survivors and offspring on the same
+// fresh episodes. Those generations cost two populations, so a run has
+// 1 + floor((evaluations - P) / 2P) generations (1000 / 50: 10 = 950
+// evaluations); the records, the observers' candidate numbers and the
+// training episodes count the re-evaluations.
+//
 // Initial population: SB3's initialisation (policy::InitialPopulation, one
 // draw per individual from a std::mt19937_64 seeded with
 // DeriveSeed(run seed, kInitialPopulation, 0, 0)), clipped into the bounds.
@@ -62,6 +72,9 @@ class GenerationLoop {
   // Candidates per generation actually used (see experiment_algorithm.h).
   int population() const { return population_; }
   int64_t planned_generations() const { return planned_generations_; }
+  // Evaluations after generation g (re-evaluations included); 0 for g = 0.
+  int64_t EvaluationsAfter(int64_t generation) const;
+  int64_t planned_evaluations() const { return EvaluationsAfter(planned_generations_); }
   int64_t completed_generations() const { return static_cast<int64_t>(history_.size()); }
   bool done() const { return completed_generations() >= planned_generations_; }
 

@@ -55,6 +55,10 @@ struct Evaluations {
   Eigen::VectorXd constraint_violation;
 };
 
+// How Algorithm::Remeasure combines a member's new measurement with the
+// earlier ones: keep only the new one, or the mean of all of them.
+enum class Remeasurement { kReplace, kAverage };
+
 class Algorithm {
  public:
   virtual ~Algorithm() = default;
@@ -70,6 +74,20 @@ class Algorithm {
   // InvalidArgument for another batch, a wrong number of rows or objectives,
   // or non-finite values; FailedPrecondition when no batch is pending.
   virtual absl::Status Tell(const DecisionMatrix& candidates, const Evaluations& evaluations) = 0;
+
+  // Between Ask and Tell: new measurements of the current population (row i
+  // for member i of PopulationDecisions), for noisy objectives whose
+  // survivors should not keep the values of one lucky measurement forever.
+  // kReplace: a member's objectives and violation become the new values;
+  // kAverage: the mean of every measurement since it entered the population
+  // (told once, remeasured MeasurementCounts() - 1 times). The pending
+  // batch's environmental selection compares the revised values.
+  // FailedPrecondition without a pending batch; InvalidArgument as Tell for
+  // a wrong shape or non-finite values.
+  virtual absl::Status Remeasure(const Evaluations& measurements, Remeasurement rule) = 0;
+  // How many measurements each member's values rest on: 1 for a member only
+  // told, one more for every Remeasure since.
+  virtual const std::vector<int>& MeasurementCounts() const = 0;
 
   // Current population (decisions and objectives), for reporting.
   virtual const DecisionMatrix& PopulationDecisions() const = 0;

@@ -281,6 +281,12 @@ absl::Status Moeadd::Incorporate(const DecisionMatrix& candidates, const Objecti
   return absl::OkStatus();
 }
 
+void Moeadd::ObjectivesRevised() {
+  for (int x = 0; x < static_cast<int>(PopulationObjectives().rows()); ++x) {
+    regions_[static_cast<size_t>(x)] = Associate(PopulationObjectives().row(x).transpose());
+  }
+}
+
 void Moeadd::SaveExtraState(neuroaction::proto::AlgorithmState& state) const {
   SaveDecompositionState(weights_, ideal_, state);
   PutIntegers(state, "subregions", regions_);

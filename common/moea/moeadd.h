@@ -133,6 +133,8 @@ class Moeadd final : public PopulationAlgorithm {
                            const Eigen::VectorXd& violations) override;
   void SaveExtraState(neuroaction::proto::AlgorithmState& state) const override;
   absl::Status RestoreExtraState(const neuroaction::proto::AlgorithmState& state) override;
+  // Remeasured members move to the subregions of their new values.
+  void ObjectivesRevised() override;
 
   // Subregion whose reference line is nearest to `objectives` (current z*).
   int Associate(const Eigen::VectorXd& objectives) const;

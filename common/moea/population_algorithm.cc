@@ -1,8 +1,11 @@
 #include "common/moea/population_algorithm.h"
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "absl/strings/str_cat.h"
+#include "absl/strings/string_view.h"
 #include "common/moea/state.h"
 #include "common/moea/variation.h"
 
@@ -11,6 +14,7 @@ namespace neuroaction::moea {
 PopulationAlgorithm::PopulationAlgorithm(const AlgorithmSetup& setup)
     : decisions_(0, setup.bounds.lower.size()),
       objectives_(0, setup.num_objectives),
+      objective_sums_(0, setup.num_objectives),
       setup_(setup),
       rng_(setup.seed) {}
 
@@ -37,6 +41,42 @@ absl::StatusOr<DecisionMatrix> PopulationAlgorithm::Ask() {
   return pending_;
 }
 
+absl::StatusOr<Eigen::VectorXd> PopulationAlgorithm::CheckedViolations(const Evaluations& evaluations,
+                                                                     Eigen::Index rows, const char* what) const {
+  const ObjectiveMatrix& f = evaluations.objectives;
+  if (f.rows() != rows) {
+    return absl::InvalidArgumentError(absl::StrCat(Name(), ": got ", f.rows(), " objective rows for ",
+                                                   absl::string_view(what) == "candidate" ? "a batch" : "a population",
+                                                   " of ", rows, " ", what, "s"));
+  }
+  if (f.cols() != setup_.num_objectives) {
+    return absl::InvalidArgumentError(absl::StrCat(Name(), ": got ", f.cols(), " objectives per ", what,
+                                                   ", expected ", setup_.num_objectives));
+  }
+  for (Eigen::Index i = 0; i < f.rows(); ++i) {
+    for (Eigen::Index k = 0; k < f.cols(); ++k) {
+      if (!std::isfinite(f(i, k))) {
+        return absl::InvalidArgumentError(absl::StrCat(Name(), ": objective ", k, " of ", what, " ", i, " is ",
+                                                       f(i, k), ", expected a finite value"));
+      }
+    }
+  }
+  if (evaluations.constraint_violation.size() == 0) return Eigen::VectorXd::Zero(f.rows());
+  if (evaluations.constraint_violation.size() != f.rows()) {
+    return absl::InvalidArgumentError(absl::StrCat(Name(), ": got ", evaluations.constraint_violation.size(),
+                                                   " constraint violations for ", f.rows(), " ", what,
+                                                   "s, expected one each or none"));
+  }
+  for (Eigen::Index i = 0; i < f.rows(); ++i) {
+    const double v = evaluations.constraint_violation[i];
+    if (!(v >= 0.0) || !std::isfinite(v)) {
+      return absl::InvalidArgumentError(absl::StrCat(Name(), ": constraint violation of ", what, " ", i, " is ", v,
+                                                     ", expected a finite value >= 0"));
+    }
+  }
+  return evaluations.constraint_violation;
+}
+
 absl::Status PopulationAlgorithm::Tell(const DecisionMatrix& candidates, const Evaluations& evaluations) {
   if (!has_pending_) return absl::FailedPreconditionError(absl::StrCat(Name(), ": Tell without a pending Ask"));
   if (candidates.rows() != pending_.rows() || candidates.cols() != pending_.cols()) {
@@ -47,45 +87,41 @@ absl::Status PopulationAlgorithm::Tell(const DecisionMatrix& candidates, const E
   if (candidates != pending_) {
     return absl::InvalidArgumentError(absl::StrCat(Name(), ": told candidates differ from the asked batch"));
   }
-  const ObjectiveMatrix& f = evaluations.objectives;
-  if (f.rows() != pending_.rows()) {
-    return absl::InvalidArgumentError(absl::StrCat(Name(), ": got ", f.rows(), " objective rows for a batch of ",
-                                                   pending_.rows(), " candidates"));
-  }
-  if (f.cols() != setup_.num_objectives) {
-    return absl::InvalidArgumentError(absl::StrCat(Name(), ": got ", f.cols(), " objectives per candidate, expected ",
-                                                   setup_.num_objectives));
-  }
-  for (Eigen::Index i = 0; i < f.rows(); ++i) {
-    for (Eigen::Index k = 0; k < f.cols(); ++k) {
-      if (!std::isfinite(f(i, k))) {
-        return absl::InvalidArgumentError(absl::StrCat(Name(), ": objective ", k, " of candidate ", i, " is ", f(i, k),
-                                                       ", expected a finite value"));
-      }
-    }
-  }
-  Eigen::VectorXd violations = Eigen::VectorXd::Zero(f.rows());
-  if (evaluations.constraint_violation.size() != 0) {
-    if (evaluations.constraint_violation.size() != f.rows()) {
-      return absl::InvalidArgumentError(absl::StrCat(Name(), ": got ", evaluations.constraint_violation.size(),
-                                                     " constraint violations for ", f.rows(),
-                                                     " candidates, expected one each or none"));
-    }
-    for (Eigen::Index i = 0; i < f.rows(); ++i) {
-      const double v = evaluations.constraint_violation[i];
-      if (!(v >= 0.0) || !std::isfinite(v)) {
-        return absl::InvalidArgumentError(absl::StrCat(Name(), ": constraint violation of candidate ", i, " is ", v,
-                                                       ", expected a finite value >= 0"));
-      }
-    }
-    violations = evaluations.constraint_violation;
-  }
-  if (absl::Status s = Incorporate(pending_, f, violations); !s.ok()) return s;
+  absl::StatusOr<Eigen::VectorXd> violations = CheckedViolations(evaluations, pending_.rows(), "candidate");
+  if (!violations.ok()) return violations.status();
+  if (absl::Status s = Incorporate(pending_, evaluations.objectives, *violations); !s.ok()) return s;
   evaluations_ += pending_.rows();
   ++generation_;
   has_pending_ = false;
   pending_.resize(0, 0);
   return absl::OkStatus();
+}
+
+absl::Status PopulationAlgorithm::Remeasure(const Evaluations& measurements, Remeasurement rule) {
+  if (!has_pending_) return absl::FailedPreconditionError(absl::StrCat(Name(), ": Remeasure without a pending Ask"));
+  absl::StatusOr<Eigen::VectorXd> violations = CheckedViolations(measurements, decisions_.rows(), "member");
+  if (!violations.ok()) return violations.status();
+  const ObjectiveMatrix& f = measurements.objectives;
+  for (Eigen::Index i = 0; i < f.rows(); ++i) {
+    const int count = ++measurement_counts_[static_cast<size_t>(i)];
+    objective_sums_.row(i) += f.row(i);
+    violation_sums_[i] += (*violations)[i];
+    if (rule == Remeasurement::kReplace) {
+      objectives_.row(i) = f.row(i);
+      violations_[i] = (*violations)[i];
+    } else {
+      objectives_.row(i) = objective_sums_.row(i) / count;
+      violations_[i] = violation_sums_[i] / count;
+    }
+  }
+  ObjectivesRevised();
+  return absl::OkStatus();
+}
+
+void PopulationAlgorithm::ResetMeasurements() {
+  measurement_counts_.assign(static_cast<size_t>(objectives_.rows()), 1);
+  objective_sums_ = objectives_;
+  violation_sums_ = violations_;
 }
 
 absl::Status PopulationAlgorithm::SaveState(neuroaction::proto::AlgorithmState* state) const {
@@ -99,6 +135,11 @@ absl::Status PopulationAlgorithm::SaveState(neuroaction::proto::AlgorithmState* 
   PutMatrix(*state, "decisions", decisions_);
   PutMatrix(*state, "objectives", objectives_);
   PutVector(*state, "violations", violations_);
+  if (std::any_of(measurement_counts_.begin(), measurement_counts_.end(), [](int n) { return n != 1; })) {
+    PutIntegers(*state, "measurement_counts", measurement_counts_);
+    PutMatrix(*state, "objective_sums", objective_sums_);
+    PutVector(*state, "violation_sums", violation_sums_);
+  }
   SaveExtraState(*state);
   return absl::OkStatus();
 }
@@ -133,6 +174,32 @@ absl::Status PopulationAlgorithm::RestoreState(const neuroaction::proto::Algorit
   if (state.generation() < 0 || state.evaluations() < 0) {
     return absl::InvalidArgumentError(absl::StrCat(Name(), ": saved counters are negative"));
   }
+  // Absent: no member was remeasured (or the state predates Remeasure).
+  std::vector<int> counts(static_cast<size_t>(objectives->rows()), 1);
+  ObjectiveMatrix objective_sums = *objectives;
+  Eigen::VectorXd violation_sums = *violations;
+  if (state.integer_vectors().contains("measurement_counts")) {
+    absl::StatusOr<std::vector<int>> saved_counts = GetIntegers(state, "measurement_counts");
+    absl::StatusOr<Eigen::MatrixXd> saved_objective_sums = GetMatrix(state, "objective_sums");
+    absl::StatusOr<Eigen::VectorXd> saved_violation_sums = GetVector(state, "violation_sums");
+    for (const absl::Status& s :
+         {saved_counts.status(), saved_objective_sums.status(), saved_violation_sums.status()}) {
+      if (!s.ok()) return s;
+    }
+    if (static_cast<Eigen::Index>(saved_counts->size()) != objectives->rows() ||
+        saved_objective_sums->rows() != objectives->rows() || saved_objective_sums->cols() != objectives->cols() ||
+        saved_violation_sums->size() != objectives->rows() ||
+        std::any_of(saved_counts->begin(), saved_counts->end(), [](int n) { return n < 1; })) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          Name(), ": saved measurements are ", saved_counts->size(), " counts (each >= 1 expected), ",
+          saved_objective_sums->rows(), " x ", saved_objective_sums->cols(), " objective sums and ",
+          saved_violation_sums->size(), " violation sums for a population of ", objectives->rows(), " x ",
+          objectives->cols(), " objectives"));
+    }
+    counts = *std::move(saved_counts);
+    objective_sums = *std::move(saved_objective_sums);
+    violation_sums = *std::move(saved_violation_sums);
+  }
   Rng rng(0);
   if (absl::Status s = rng.RestoreState(state.rng_state()); !s.ok()) return s;
 
@@ -150,6 +217,9 @@ absl::Status PopulationAlgorithm::RestoreState(const neuroaction::proto::Algorit
     violations_ = old_violations;
     return s;
   }
+  measurement_counts_ = std::move(counts);
+  objective_sums_ = std::move(objective_sums);
+  violation_sums_ = std::move(violation_sums);
   rng_ = rng;
   generation_ = state.generation();
   evaluations_ = state.evaluations();
@@ -168,6 +238,12 @@ PopulationAlgorithm::SelectionPool PopulationAlgorithm::PoolWithPopulation(const
   pool.decisions << decisions_, candidates;
   pool.objectives << objectives_, objectives;
   pool.violations << violations_, violations;
+  pool.measurement_counts = measurement_counts_;
+  pool.measurement_counts.resize(measurement_counts_.size() + static_cast<size_t>(candidates.rows()), 1);
+  pool.objective_sums.resize(pool.objectives.rows(), pool.objectives.cols());
+  pool.objective_sums << objective_sums_, objectives;
+  pool.violation_sums.resize(pool.violations.size());
+  pool.violation_sums << violation_sums_, violations;
   return pool;
 }
 
@@ -176,6 +252,7 @@ void PopulationAlgorithm::AdoptBatch(const DecisionMatrix& candidates, const Obj
   decisions_ = candidates;
   objectives_ = objectives;
   violations_ = violations;
+  ResetMeasurements();
 }
 
 void PopulationAlgorithm::ReplaceMember(Eigen::Index member, const DecisionMatrix& candidates,
@@ -184,6 +261,9 @@ void PopulationAlgorithm::ReplaceMember(Eigen::Index member, const DecisionMatri
   decisions_.row(member) = candidates.row(row);
   objectives_.row(member) = objectives.row(row);
   violations_[member] = violations[row];
+  measurement_counts_[static_cast<size_t>(member)] = 1;
+  objective_sums_.row(member) = objectives.row(row);
+  violation_sums_[member] = violations[row];
 }
 
 void PopulationAlgorithm::KeepSurvivors(const SelectionPool& pool, const std::vector<int>& survivors) {
@@ -191,11 +271,17 @@ void PopulationAlgorithm::KeepSurvivors(const SelectionPool& pool, const std::ve
   decisions_.resize(size, pool.decisions.cols());
   objectives_.resize(size, pool.objectives.cols());
   violations_.resize(size);
+  measurement_counts_.resize(static_cast<size_t>(size));
+  objective_sums_.resize(size, pool.objective_sums.cols());
+  violation_sums_.resize(size);
   for (Eigen::Index i = 0; i < size; ++i) {
     const int source = survivors[static_cast<size_t>(i)];
     decisions_.row(i) = pool.decisions.row(source);
     objectives_.row(i) = pool.objectives.row(source);
     violations_[i] = pool.violations[source];
+    measurement_counts_[static_cast<size_t>(i)] = pool.measurement_counts[static_cast<size_t>(source)];
+    objective_sums_.row(i) = pool.objective_sums.row(source);
+    violation_sums_[i] = pool.violation_sums[source];
   }
 }
 

@@ -23,6 +23,8 @@ class PopulationAlgorithm : public Algorithm {
  public:
   absl::StatusOr<DecisionMatrix> Ask() final;
   absl::Status Tell(const DecisionMatrix& candidates, const Evaluations& evaluations) final;
+  absl::Status Remeasure(const Evaluations& measurements, Remeasurement rule) final;
+  const std::vector<int>& MeasurementCounts() const final { return measurement_counts_; }
 
   const DecisionMatrix& PopulationDecisions() const final { return decisions_; }
   const ObjectiveMatrix& PopulationObjectives() const final { return objectives_; }
@@ -51,13 +53,20 @@ class PopulationAlgorithm : public Algorithm {
   virtual absl::Status RestoreExtraState(const neuroaction::proto::AlgorithmState& /*state*/) {
     return absl::OkStatus();
   }
+  // After Remeasure revised the population's objectives: brings state
+  // derived from them up to date (MOEA/DD's subregions).
+  virtual void ObjectivesRevised() {}
 
   // The (mu + lambda) pool of elitist environmental selection: the current
-  // population followed by the evaluated candidates.
+  // population followed by the evaluated candidates, with what Remeasure
+  // keeps per member (a candidate: one measurement, its values as sums).
   struct SelectionPool {
     DecisionMatrix decisions;
     ObjectiveMatrix objectives;
     Eigen::VectorXd violations;
+    std::vector<int> measurement_counts;
+    ObjectiveMatrix objective_sums;
+    Eigen::VectorXd violation_sums;
   };
   SelectionPool PoolWithPopulation(const DecisionMatrix& candidates, const ObjectiveMatrix& objectives,
                                    const Eigen::VectorXd& violations) const;
@@ -78,10 +87,24 @@ class PopulationAlgorithm : public Algorithm {
  private:
   // setup().initial_population, or uniform random points.
   absl::StatusOr<DecisionMatrix> InitialBatch();
+  // The violations of `evaluations` for `rows` rows (zeros when none were
+  // given) after checking them and the objectives as Tell documents;
+  // `what` names the rows in errors ("candidate", "member").
+  absl::StatusOr<Eigen::VectorXd> CheckedViolations(const Evaluations& evaluations, Eigen::Index rows,
+                                                    const char* what) const;
+  // Every member measured once: its values are its sums.
+  void ResetMeasurements();
 
   DecisionMatrix decisions_;
   ObjectiveMatrix objectives_;
   Eigen::VectorXd violations_;
+  // Per member: measurements taken and their sums (objectives_ and
+  // violations_ are the sums over the counts under kAverage). Saved only
+  // once some member was remeasured, so a run without Remeasure keeps the
+  // state it always had.
+  std::vector<int> measurement_counts_;
+  ObjectiveMatrix objective_sums_;
+  Eigen::VectorXd violation_sums_;
   AlgorithmSetup setup_;
   Rng rng_;
   int64_t generation_ = 0;

@@ -1,10 +1,14 @@
 #include "coordinator/generation_loop.h"
 
+#include <cstdint>
 #include <memory>
+#include <span>
 #include <string>
+#include <vector>
 
 #include "absl/strings/str_cat.h"
 #include "common/policy/layout.h"
+#include "common/problem/evaluator.h"
 #include "common/problem/local/local_evaluator.h"
 #include "common/problem/seed_derivation.h"
 #include "coordinator/experiment_config.h"
@@ -111,6 +115,112 @@ TEST(GenerationLoopTest, RunExperimentIsIndependentOfTheThreadCount) {
   EXPECT_EQ(a.hv_train, b.hv_train);
   EXPECT_EQ(a.hv_test, b.hv_test);
   EXPECT_EQ(a.test_seeds, problem::TestSeeds(5, 4));
+}
+
+// Objectives that depend on the episode seeds as much as on the policy, as
+// traffic does: a lucky seed gives a member better values. Counts the
+// training evaluations it performed.
+class SeedNoiseEvaluator : public problem::Evaluator {
+ public:
+  explicit SeedNoiseEvaluator(const problem::ProblemSpec& spec) : spec_(spec) {}
+  const problem::ProblemSpec& spec() const override { return spec_; }
+
+  static Eigen::RowVector3d Objectives(const Eigen::RowVectorXd& decision, std::span<const uint64_t> seeds) {
+    const double luck = static_cast<double>(seeds[0] % 1000) / 1000.0;
+    return Eigen::RowVector3d(-1.0 - decision.mean() - luck, -0.5 - 0.1 * decision[0] - 0.5 * luck, 1.0 - luck);
+  }
+
+  absl::StatusOr<problem::BatchEvaluation> Evaluate(const Eigen::MatrixXd& decisions, std::span<const uint64_t> seeds,
+                                                    const problem::BatchOptions&) override {
+    problem::BatchEvaluation result;
+    result.objectives.resize(decisions.rows(), 3);
+    for (Eigen::Index i = 0; i < decisions.rows(); ++i) result.objectives.row(i) = Objectives(decisions.row(i), seeds);
+    if (!problem::IsTestSeed(seeds[0])) training_evaluations += decisions.rows();
+    return result;
+  }
+
+  int64_t training_evaluations = 0;
+
+ private:
+  problem::ProblemSpec spec_;
+};
+
+// The remedies' settings: population 6, 42 evaluations = 6 + 3 x 12.
+ExperimentSettings NoisySettings(const char* noise_handling) {
+  return Settings(absl::StrCat(R"({"population": 6, "evaluations": 42, "seed": 3, "test_seeds": 4, "noise_handling": ")",
+                               noise_handling, R"("})"));
+}
+
+TEST(NoiseHandlingTest, ReevaluationsCountTowardTheBudget) {
+  for (const char* handling : {"reevaluate", "average"}) {
+    const ExperimentSettings settings = NoisySettings(handling);
+    SeedNoiseEvaluator evaluator(settings.problem);
+    const ExperimentResult result = RunExperiment(settings, evaluator).value();
+    EXPECT_EQ(result.generations, 4) << handling;
+    EXPECT_EQ(result.evaluations, 42) << handling;
+    EXPECT_EQ(evaluator.training_evaluations, 42) << handling;
+    EXPECT_EQ(result.training_episodes, 84) << handling;
+    std::vector<int64_t> evaluations;
+    for (const GenerationRecord& record : result.history) evaluations.push_back(record.evaluations);
+    EXPECT_EQ(evaluations, (std::vector<int64_t>{6, 18, 30, 42})) << handling;
+  }
+  // 1000 evaluations of 50: the initial population and 9 generations of 100.
+  const ExperimentSettings paper = Settings(R"({"noise_handling": "average"})");
+  SeedNoiseEvaluator evaluator(paper.problem);
+  std::unique_ptr<GenerationLoop> loop = GenerationLoop::Create(paper, evaluator).value();
+  EXPECT_EQ(loop->planned_generations(), 10);
+  EXPECT_EQ(loop->planned_evaluations(), 950);
+}
+
+TEST(NoiseHandlingTest, ReevaluateGivesSurvivorsTheValuesOfEachGenerationsSeeds) {
+  for (const char* handling : {"none", "reevaluate"}) {
+    const ExperimentSettings settings = NoisySettings(handling);
+    SeedNoiseEvaluator evaluator(settings.problem);
+    std::unique_ptr<GenerationLoop> loop = GenerationLoop::Create(settings, evaluator).value();
+    int stale = 0;
+    while (!loop->done()) {
+      const GenerationRecord record = loop->RunGeneration().value();
+      const Eigen::MatrixXd& x = loop->algorithm().PopulationDecisions();
+      for (Eigen::Index i = 0; i < x.rows(); ++i) {
+        const Eigen::RowVector3d now = SeedNoiseEvaluator::Objectives(x.row(i), record.episode_seeds);
+        if (std::string(handling) == "reevaluate") {
+          EXPECT_EQ(loop->algorithm().PopulationObjectives().row(i), now) << "generation " << record.generation;
+        }
+        stale += loop->algorithm().PopulationObjectives().row(i) == now ? 0 : 1;
+      }
+    }
+    // Without re-evaluation survivors keep the values of their first seeds.
+    if (std::string(handling) == "none") {
+      EXPECT_GT(stale, 0);
+    }
+  }
+}
+
+TEST(NoiseHandlingTest, AverageGivesSurvivorsTheMeanOfAllTheirEvaluations) {
+  const ExperimentSettings settings = NoisySettings("average");
+  SeedNoiseEvaluator evaluator(settings.problem);
+  std::unique_ptr<GenerationLoop> loop = GenerationLoop::Create(settings, evaluator).value();
+  int survivors = 0;
+  while (!loop->done()) {
+    const int64_t g = loop->RunGeneration().value().generation;
+    const Eigen::MatrixXd& x = loop->algorithm().PopulationDecisions();
+    const std::vector<int>& counts = loop->algorithm().MeasurementCounts();
+    for (Eigen::Index i = 0; i < x.rows(); ++i) {
+      // Evaluated in each of the last n generations, summed in that order.
+      const int n = counts[static_cast<size_t>(i)];
+      ASSERT_LE(n, g);
+      Eigen::RowVector3d sum = Eigen::RowVector3d::Zero();
+      for (int64_t h = g - n + 1; h <= g; ++h) {
+        const Eigen::RowVector3d values =
+            SeedNoiseEvaluator::Objectives(x.row(i), problem::TrainingSeeds(settings.seed, h, 2));
+        sum = h == g - n + 1 ? values : Eigen::RowVector3d(sum + values);
+      }
+      EXPECT_EQ(loop->algorithm().PopulationObjectives().row(i), sum / n)
+          << "generation " << g << ", member " << i << ", " << n << " evaluations";
+      survivors += n > 1 ? 1 : 0;
+    }
+  }
+  EXPECT_GT(survivors, 0);
 }
 
 TEST(FrontTest, KeepsDistinctNonDominatedPoliciesInObjectiveOrder) {

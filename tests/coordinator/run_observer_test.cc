@@ -3,6 +3,7 @@
 // checkpoint ending exactly as the uninterrupted run does.
 #include <memory>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "absl/strings/str_cat.h"
@@ -155,12 +156,16 @@ TEST(RunObserverTest, AnObserversErrorStopsTheRunAndIsReportedAsItsEnd) {
   }
 }
 
-class ResumeTest : public ::testing::TestWithParam<std::string> {};
+// An algorithm, and a noise handling whose survivors' counts and sums the
+// checkpoint must carry.
+using ResumeCase = std::tuple<std::string, std::string>;
+class ResumeTest : public ::testing::TestWithParam<ResumeCase> {};
 
 TEST_P(ResumeTest, FromAnyGenerationEndsAsTheUninterruptedRun) {
+  const auto& [algorithm, noise_handling] = GetParam();
   const ExperimentSettings settings = Settings(
-      absl::StrCat(R"({"algorithm": ")", GetParam(), R"(", "population": 6, "evaluations": 30, "seed": 7,
-                       "test_seeds": 3})"));
+      absl::StrCat(R"({"algorithm": ")", algorithm, R"(", "population": 6, "evaluations": 42, "seed": 7,
+                       "test_seeds": 3, "noise_handling": ")", noise_handling, R"("})"));
   std::unique_ptr<problem::LocalEvaluator> evaluator = problem::LocalEvaluator::Create(settings.problem, 2).value();
   RecordingObserver uninterrupted;
   const ExperimentResult whole = RunExperiment(settings, *evaluator, RunOptions{.observers = {&uninterrupted}}).value();
@@ -194,8 +199,15 @@ TEST_P(ResumeTest, FromAnyGenerationEndsAsTheUninterruptedRun) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(AllAlgorithms, ResumeTest, ::testing::Values("nsga2", "nsga3", "moead", "moeadd", "hype"),
-                         [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
+std::string CaseName(const ::testing::TestParamInfo<ResumeCase>& info) {
+  return absl::StrCat(std::get<0>(info.param), "_", std::get<1>(info.param));
+}
+
+INSTANTIATE_TEST_SUITE_P(AllAlgorithms, ResumeTest,
+                         ::testing::Combine(::testing::Values("nsga2", "nsga3", "moead", "moeadd", "hype"),
+                                            ::testing::Values("none", "average")),
+                         CaseName);
+INSTANTIATE_TEST_SUITE_P(Reevaluate, ResumeTest, ::testing::Values(ResumeCase{"nsga2", "reevaluate"}), CaseName);
 
 TEST(ResumeTest, RefusesACheckpointOfAnotherRun) {
   const ExperimentSettings settings = Settings(R"({"population": 6, "evaluations": 24, "seed": 3})");

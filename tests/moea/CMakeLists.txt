@@ -12,6 +12,7 @@ set(NEUROACTION_MOEA_TESTS
   nsga3_test
   problems_test
   reference_directions_test
+  remeasure_test
   save_restore_test
   variation_test
 )
