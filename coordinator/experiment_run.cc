@@ -83,7 +83,8 @@ absl::Status RunToEnd(const ExperimentSettings& settings, problem::Evaluator& ev
   const RunStart run_start{.algorithm = settings.algorithm,
                            .population = (*loop)->population(),
                            .planned_generations = (*loop)->planned_generations(),
-                           .completed_generations = (*loop)->completed_generations()};
+                           .completed_generations = (*loop)->completed_generations(),
+                           .completed_evaluations = (*loop)->EvaluationsAfter((*loop)->completed_generations())};
   for (RunObserver* observer : options.observers) {
     if (absl::Status s = observer->OnRunStarted(run_start); !s.ok()) return s;
     (*loop)->AddObserver(*observer);

@@ -24,6 +24,8 @@ struct RunStart {
   // Generations already completed: 0 for a fresh run, the checkpoint's for
   // a resumed one.
   int64_t completed_generations = 0;
+  // Their evaluations (with noise handling, re-evaluations included).
+  int64_t completed_evaluations = 0;
 };
 
 // Valid for the duration of the OnGeneration call only.

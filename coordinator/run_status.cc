@@ -17,7 +17,7 @@ absl::Status RunStatusBoard::OnRunStarted(const RunStart& start) {
   status_.set_algorithm(start.algorithm);
   status_.set_generations(start.planned_generations);
   status_.set_generation(start.completed_generations);
-  status_.set_evaluations(start.completed_generations * start.population);
+  status_.set_evaluations(start.completed_evaluations);
   if (checkpointed_) status_.set_checkpoint_generation(start.completed_generations);
   return absl::OkStatus();
 }

@@ -455,13 +455,15 @@ absl::StatusOr<std::optional<Checkpoint>> SqliteRunStore::LoadCheckpoint() {
     return absl::DataLossError(absl::StrCat(path(), ": the checkpoint of generation ", generation,
                                             " is not a neuroaction.proto.AlgorithmState"));
   }
-  if (checkpoint.algorithm_state.generation() != generation ||
-      checkpoint.algorithm_state.evaluations() != latest->Int(1)) {
-    return absl::DataLossError(absl::StrCat(path(), ": the checkpoint row says generation ", generation, " and ",
-                                            latest->Int(1), " evaluations, its algorithm state ",
-                                            checkpoint.algorithm_state.generation(), " and ",
-                                            checkpoint.algorithm_state.evaluations()));
+  // The row's evaluations are the run's (re-evaluations of noise handling
+  // included), the state's the candidates told to the algorithm: only the
+  // generation is the same for both; the evaluations are checked against
+  // the history below.
+  if (checkpoint.algorithm_state.generation() != generation) {
+    return absl::DataLossError(absl::StrCat(path(), ": the checkpoint row says generation ", generation,
+                                            ", its algorithm state ", checkpoint.algorithm_state.generation()));
   }
+  const int64_t evaluations = latest->Int(1);
 
   absl::StatusOr<SqliteStatement> history = database_->Prepare(
       "SELECT generation, evaluations, hypervolume, front_size, seconds, episode_seeds FROM generations "
@@ -487,6 +489,11 @@ absl::StatusOr<std::optional<Checkpoint>> SqliteRunStore::LoadCheckpoint() {
   if (count != generation || (count > 0 && checkpoint.history.back().generation != generation)) {
     return absl::DataLossError(absl::StrCat(path(), ": the checkpoint is after generation ", generation,
                                             ", the generations table holds ", count, " generations"));
+  }
+  if (count > 0 && checkpoint.history.back().evaluations != evaluations) {
+    return absl::DataLossError(absl::StrCat(path(), ": the checkpoint row says ", evaluations,
+                                            " evaluations, the generations table ",
+                                            checkpoint.history.back().evaluations, " after generation ", generation));
   }
   return std::optional<Checkpoint>(std::move(checkpoint));
 }

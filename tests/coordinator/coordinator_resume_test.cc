@@ -31,8 +31,20 @@ using neuroaction::testing::ReadText;
 using neuroaction::testing::Rows;
 
 // 30 generations of 20 candidates: a few seconds on one thread, long enough
-// to be killed in the middle.
-constexpr char kRun[] = R"({"population": 20, "evaluations": 600, "seed": 11, "test_seeds": 5})";
+// to be killed in the middle. With noise handling the same 30 generations
+// re-evaluate the population too (20 + 29 x 40 = 1180 evaluations), and the
+// checkpoint carries each survivor's evaluation count and sums.
+struct ResumeCase {
+  const char* name;
+  const char* config;
+  const char* evaluations;  // rows of the evaluations table
+};
+constexpr ResumeCase kRuns[] = {
+    {"paper", R"({"population": 20, "evaluations": 600, "seed": 11, "test_seeds": 5})", "i600|"},
+    {"average",
+     R"({"population": 20, "evaluations": 1180, "seed": 11, "test_seeds": 5, "noise_handling": "average"})",
+     "i1180|"},
+};
 constexpr int64_t kGenerations = 30;
 
 // Every file under `root`, relative to it.
@@ -80,9 +92,10 @@ std::string UntimedGenerations(const fs::path& csv) {
 }
 
 class CoordinatorResumeTest : public neuroaction::testing::BinaryTest {};
+class KilledRunTest : public CoordinatorResumeTest, public ::testing::WithParamInterface<ResumeCase> {};
 
-TEST_F(CoordinatorResumeTest, KilledMidRunAndResumedEndsWithTheFilesOfAnUninterruptedRun) {
-  const std::string config = Write("run.json", kRun);
+TEST_P(KilledRunTest, KilledMidRunAndResumedEndsWithTheFilesOfAnUninterruptedRun) {
+  const std::string config = Write("run.json", GetParam().config);
   const fs::path killed = dir_ / "killed";
   const fs::path whole = dir_ / "whole";
   const std::string binary = std::string(NEUROACTION_BIN_DIR) + "/neuroaction-coordinator";
@@ -168,9 +181,13 @@ TEST_F(CoordinatorResumeTest, KilledMidRunAndResumedEndsWithTheFilesOfAnUninterr
     const std::vector<std::string> expected = Rows(whole / "run.sqlite", sql);
     EXPECT_EQ(Rows(killed / "run.sqlite", sql), expected);
   }
-  EXPECT_EQ(Rows(whole / "run.sqlite", "SELECT COUNT(*) FROM evaluations"), std::vector<std::string>{"i600|"});
+  EXPECT_EQ(Rows(whole / "run.sqlite", "SELECT COUNT(*) FROM evaluations"),
+            std::vector<std::string>{GetParam().evaluations});
   EXPECT_EQ(Rows(whole / "run.sqlite", "SELECT state FROM run"), std::vector<std::string>{"bfinished|"});
 }
+
+INSTANTIATE_TEST_SUITE_P(NoiseHandling, KilledRunTest, ::testing::ValuesIn(kRuns),
+                         [](const ::testing::TestParamInfo<ResumeCase>& info) { return std::string(info.param.name); });
 
 TEST_F(CoordinatorResumeTest, ResumeNeedsARunAndTakesNoExperimentFlags) {
   const neuroaction::testing::CommandResult nothing =

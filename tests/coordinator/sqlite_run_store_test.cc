@@ -359,6 +359,22 @@ TEST_F(SqliteRunStoreTest, LoadCheckpointRefusesAHistoryThatDisagreesWithTheChec
             absl::StrCat(path_, ": the checkpoint of generation 2 is not a neuroaction.proto.AlgorithmState"));
 }
 
+TEST_F(SqliteRunStoreTest, LoadCheckpointTakesTheRunsEvaluationsFromTheHistory) {
+  std::unique_ptr<SqliteRunStore> store = Create();
+  ASSERT_TRUE(store->CommitGeneration(MakeGeneration(settings_, 1).Report()).ok());
+  ASSERT_TRUE(store->CommitGeneration(MakeGeneration(settings_, 2).Report()).ok());
+  Execute("UPDATE checkpoint SET evaluations = 7");
+  EXPECT_EQ(store->LoadCheckpoint().status().message(),
+            absl::StrCat(path_, ": the checkpoint row says 7 evaluations, the generations table 6 after generation 2"));
+  // With noise handling the run counts its re-evaluations, the algorithm
+  // state only the candidates told to the algorithm.
+  Execute("UPDATE checkpoint SET evaluations = 9; UPDATE generations SET evaluations = 9 WHERE generation = 2");
+  const std::optional<Checkpoint> checkpoint = store->LoadCheckpoint().value();
+  ASSERT_TRUE(checkpoint.has_value());
+  EXPECT_EQ(checkpoint->history.back().evaluations, 9);
+  EXPECT_EQ(checkpoint->algorithm_state.evaluations(), 6);
+}
+
 TEST_F(SqliteRunStoreTest, FinishRecordsHowTheRunEnded) {
   std::unique_ptr<SqliteRunStore> store = Create();
   ASSERT_TRUE(store
