@@ -101,6 +101,8 @@ TEST(ExperimentConfigTest, ErrorsNameTheField) {
       {R"({"policy": {"hidden_sizes": [32, 0]}})", "policy.hidden_sizes[1]"},
       {R"({"bounds": {"lower": 1, "upper": 1}})", "bounds.upper"},
       {R"({"objective_scaling": "scaled"})", "objective_scaling"},
+      {R"({"noise_handling": "resample"})",
+       R"(config field noise_handling = "resample": expected "none", "reevaluate" or "average")"},
       {R"({"algorithm_parameters": {"crossover_probability": 1.5}})", "crossover_probability"},
       {R"({"algorithm_parameters": {"neighbourhood_size": 5}})", "neighbourhood_size"},
       {R"({"population": "many"})", "population"},
@@ -118,7 +120,8 @@ TEST(ExperimentConfigTest, ResolvedConfigResolvesToItself) {
   for (const char* json : {"{}", R"({"algorithm": "hype", "objective_scaling": "weighted", "seed": 12345678901,
                                      "env_config": {"lanes_count": 3, "initial_lane_id": 1},
                                      "policy": {"hidden_sizes": [8, 8, 8]},
-                                     "algorithm_parameters": {"hype_samples": 500}})"}) {
+                                     "algorithm_parameters": {"hype_samples": 500}})",
+                           R"({"noise_handling": "average"})", R"({"noise_handling": "reevaluate"})"}) {
     const ExperimentSettings first = Resolve(json).value();
     const nlohmann::json written = ResolvedConfigJson(first).value();
     EXPECT_TRUE(written["seed"].is_number_unsigned()) << written.dump();
@@ -128,20 +131,26 @@ TEST(ExperimentConfigTest, ResolvedConfigResolvesToItself) {
     EXPECT_EQ(ConfigToJson(ResolvedConfig(*again).value()).value(), written);
     EXPECT_EQ(problem::ProblemSpecToJson(again->problem), problem::ProblemSpecToJson(first.problem));
     EXPECT_EQ(again->seed, first.seed);
+    EXPECT_EQ(again->noise_handling, first.noise_handling);
   }
+  // The paper's protocol writes no noise_handling, so its resolved configs stay as they were.
+  EXPECT_FALSE(ResolvedConfigJson(Resolve("{}").value()).value().contains("noise_handling"));
+  EXPECT_EQ(Resolve(R"({"noise_handling": "average"})")->noise_handling, NoiseHandling::kAverage);
 }
 
 // docs/presets/unseen-traffic.json (docs/benchmarks.md, "Fronts on unseen
-// traffic"): a valid config that drives no more training episodes than the
-// paper's protocol (1000 evaluations x 2 episodes).
+// traffic"): a valid config that averages survivors over generations and
+// drives no more training episodes than the paper's protocol (1000
+// evaluations x 2 episodes), re-evaluations included.
 TEST(ExperimentConfigTest, UnseenTrafficPresetKeepsThePaperEpisodeBudget) {
   absl::StatusOr<neuroaction::proto::ExperimentConfig> preset =
       LoadExperimentConfig(NEUROACTION_TEST_DATA_DIR "/../../docs/presets/unseen-traffic.json");
   ASSERT_TRUE(preset.ok()) << preset.status();
   absl::StatusOr<ExperimentSettings> settings = ResolveExperimentConfig(*preset);
   ASSERT_TRUE(settings.ok()) << settings.status();
-  EXPECT_EQ(settings->episodes_per_evaluation, 20);
-  EXPECT_EQ(static_cast<int64_t>(settings->evaluations) * settings->episodes_per_evaluation,
+  EXPECT_EQ(settings->noise_handling, NoiseHandling::kAverage);
+  EXPECT_EQ(settings->episodes_per_evaluation, 8);
+  EXPECT_LE(static_cast<int64_t>(settings->evaluations) * settings->episodes_per_evaluation,
             static_cast<int64_t>(kDefaultEvaluations) * kDefaultEpisodesPerEvaluation);
 }
 
