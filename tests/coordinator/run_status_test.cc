@@ -20,6 +20,7 @@ RunStart Start(const std::string& algorithm, int population, int64_t planned, in
   start.population = population;
   start.planned_generations = planned;
   start.completed_generations = completed;
+  start.completed_evaluations = completed * population;  // no noise handling
   return start;
 }
 
@@ -117,6 +118,7 @@ TEST(RunStatusBoard, AResumedRunStartsAtItsCheckpoint) {
   EXPECT_EQ(status.generation(), 6);
   EXPECT_EQ(status.checkpoint_generation(), 6);
   EXPECT_EQ(status.generations(), 10);
+  EXPECT_EQ(status.evaluations(), 300);
   ASSERT_TRUE(board.OnGeneration(Generation(7, 350, 3.0, 2).Report()).ok());
   EXPECT_EQ(board.Snapshot(false).eta_seconds(), 0);
 }
