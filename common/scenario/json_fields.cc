@@ -21,7 +21,7 @@ absl::StatusOr<Field> Field::Member(const std::string& key) const {
   if (!value.is_object()) return Error(absl::StrCat("an object with field '", key, "'"));
   const auto it = value.find(key);
   if (it == value.end()) {
-    return absl::InvalidArgumentError(absl::StrCat(path, ": missing field '", key, "'"));
+    return absl::InvalidArgumentError(absl::StrCat(path.empty() ? "" : path + ": ", "missing field '", key, "'"));
   }
   return Field{*it, path.empty() ? key : absl::StrCat(path, ".", key)};
 }

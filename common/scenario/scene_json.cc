@@ -42,7 +42,8 @@ absl::StatusOr<std::array<double, 2>> ReadPair(const Field& field) {
 absl::StatusOr<Vehicle> ReadVehicle(const Field& record, const highway::EnvConfig& config, size_t index) {
   if (absl::Status s = record.ExpectObject(); !s.ok()) return s;
   Vehicle v;
-  NA_ASSIGN_OR_RETURN(is_ego, record.Member("is_ego")->Boolean());
+  NA_ASSIGN_OR_RETURN(is_ego_field, record.Member("is_ego"));
+  NA_ASSIGN_OR_RETURN(is_ego, is_ego_field.Boolean());
   if (is_ego != (index == 0)) {
     return record.Error(index == 0 ? "the ego first (is_ego true)" : "a non-ego vehicle (only vehicle 0 is the ego)");
   }
@@ -70,7 +71,8 @@ absl::StatusOr<Vehicle> ReadVehicle(const Field& record, const highway::EnvConfi
   NA_ASSIGN_OR_RETURN(crashed, crashed_field.Boolean());
   v.crashed = crashed;
   if (record.Has("hit")) {
-    NA_ASSIGN_OR_RETURN(hit, record.Member("hit")->Boolean());
+    NA_ASSIGN_OR_RETURN(hit_field, record.Member("hit"));
+    NA_ASSIGN_OR_RETURN(hit, hit_field.Boolean());
     v.hit = hit;
   }
   if (record.Has("impact") && !record.value["impact"].is_null()) {
@@ -81,14 +83,17 @@ absl::StatusOr<Vehicle> ReadVehicle(const Field& record, const highway::EnvConfi
   }
   if (record.Has("action")) {
     NA_ASSIGN_OR_RETURN(action, record.Member("action"));
-    NA_ASSIGN_OR_RETURN(steering, action.Member("steering")->Number());
-    NA_ASSIGN_OR_RETURN(acceleration, action.Member("acceleration")->Number());
+    NA_ASSIGN_OR_RETURN(steering_field, action.Member("steering"));
+    NA_ASSIGN_OR_RETURN(steering, steering_field.Number());
+    NA_ASSIGN_OR_RETURN(acceleration_field, action.Member("acceleration"));
+    NA_ASSIGN_OR_RETURN(acceleration, acceleration_field.Number());
     v.steering = steering;
     v.acceleration = acceleration;
     v.action_set = !(action.value["steering"].is_number_integer() && action.value["acceleration"].is_number_integer());
   }
   if (record.Has("check_collisions")) {
-    NA_ASSIGN_OR_RETURN(check, record.Member("check_collisions")->Boolean());
+    NA_ASSIGN_OR_RETURN(check_field, record.Member("check_collisions"));
+    NA_ASSIGN_OR_RETURN(check, check_field.Boolean());
     v.check_collisions = check;
   }
   if (is_ego) {
@@ -104,10 +109,12 @@ absl::StatusOr<Vehicle> ReadVehicle(const Field& record, const highway::EnvConfi
     NA_ASSIGN_OR_RETURN(timer, timer_field.Number());
     v.timer = timer;
     NA_ASSIGN_OR_RETURN(idm, record.Member("idm_params"));
-    NA_ASSIGN_OR_RETURN(delta, idm.Member("DELTA")->Number());
+    NA_ASSIGN_OR_RETURN(delta_field, idm.Member("DELTA"));
+    NA_ASSIGN_OR_RETURN(delta, delta_field.Number());
     v.delta = delta;
     if (record.Has("enable_lane_change")) {
-      NA_ASSIGN_OR_RETURN(enable, record.Member("enable_lane_change")->Boolean());
+      NA_ASSIGN_OR_RETURN(enable_field, record.Member("enable_lane_change"));
+      NA_ASSIGN_OR_RETURN(enable, enable_field.Boolean());
       v.enable_lane_change = enable;
     }
   }
@@ -244,19 +251,25 @@ absl::StatusOr<highway::Scene> SceneFromInitialRecord(const json& initial, const
     scene.vehicles.push_back(vehicle);
   }
   if (root.Has("time")) {
-    NA_ASSIGN_OR_RETURN(time, root.Member("time")->Number());
+    NA_ASSIGN_OR_RETURN(time_field, root.Member("time"));
+    NA_ASSIGN_OR_RETURN(time, time_field.Number());
     scene.time = time;
   }
   if (root.Has("sim_steps")) {
-    NA_ASSIGN_OR_RETURN(steps, root.Member("sim_steps")->Integer());
+    NA_ASSIGN_OR_RETURN(steps_field, root.Member("sim_steps"));
+    NA_ASSIGN_OR_RETURN(steps, steps_field.Integer());
     scene.steps = steps;
   }
   if (root.Has("env_rng_state_after_reset")) {
     NA_ASSIGN_OR_RETURN(rng, root.Member("env_rng_state_after_reset"));
-    NA_ASSIGN_OR_RETURN(state_text, rng.Member("state")->String());
-    NA_ASSIGN_OR_RETURN(inc_text, rng.Member("inc")->String());
-    NA_ASSIGN_OR_RETURN(has_uint32, rng.Member("has_uint32")->Integer());
-    NA_ASSIGN_OR_RETURN(uinteger, rng.Member("uinteger")->Integer());
+    NA_ASSIGN_OR_RETURN(state_text_field, rng.Member("state"));
+    NA_ASSIGN_OR_RETURN(state_text, state_text_field.String());
+    NA_ASSIGN_OR_RETURN(inc_text_field, rng.Member("inc"));
+    NA_ASSIGN_OR_RETURN(inc_text, inc_text_field.String());
+    NA_ASSIGN_OR_RETURN(has_uint32_field, rng.Member("has_uint32"));
+    NA_ASSIGN_OR_RETURN(has_uint32, has_uint32_field.Integer());
+    NA_ASSIGN_OR_RETURN(uinteger_field, rng.Member("uinteger"));
+    NA_ASSIGN_OR_RETURN(uinteger, uinteger_field.Integer());
     const auto state = random::ParsePythonHex(state_text);
     const auto inc = random::ParsePythonHex(inc_text);
     if (!state || !inc) return rng.Error("PCG64 state and inc as hex strings");

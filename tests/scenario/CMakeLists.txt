@@ -1,2 +1,3 @@
 neuroaction_test(scenario_env_config_test SOURCES env_config_fields_test.cc LIBS neuroaction_scenario neuroaction_io)
 target_compile_definitions(scenario_env_config_test PRIVATE NEUROACTION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+neuroaction_test(scenario_scene_json_test SOURCES scene_json_test.cc LIBS neuroaction_scenario neuroaction_io)
