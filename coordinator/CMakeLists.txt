@@ -42,13 +42,15 @@ add_library(neuroaction_coordinator_remote
 neuroaction_strict(neuroaction_coordinator_remote)
 target_include_directories(neuroaction_coordinator_remote PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(neuroaction_coordinator_remote
-  PUBLIC neuroaction_coordinator neuroaction_problem neuroaction_proto_services gRPC::grpc++ Eigen3::Eigen absl::status absl::statusor
+  PUBLIC neuroaction_coordinator neuroaction_problem neuroaction_proto_services neuroaction_transport_security gRPC::grpc++
+    Eigen3::Eigen absl::status absl::statusor
   PRIVATE neuroaction_service neuroaction_wire neuroaction_policy absl::strings absl::str_format spdlog::spdlog)
 
 add_executable(neuroaction-coordinator main.cc)
 neuroaction_strict(neuroaction-coordinator)
 target_link_libraries(neuroaction-coordinator PRIVATE
-  neuroaction_coordinator neuroaction_coordinator_remote neuroaction_problem_local neuroaction_cli absl::flags
+  neuroaction_coordinator neuroaction_coordinator_remote neuroaction_problem_local neuroaction_cli
+  neuroaction_security_flags absl::flags
   absl::strings spdlog::spdlog)
 
 add_subdirectory(report)

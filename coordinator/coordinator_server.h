@@ -9,6 +9,7 @@
 #include <string>
 
 #include "absl/status/statusor.h"
+#include "common/service/transport_security.h"
 #include "coordinator/coordinator_service.h"
 #include "coordinator/remote_evaluator.h"
 #include "coordinator/run_status.h"
@@ -22,8 +23,10 @@ namespace neuroaction::coordinator {
 class CoordinatorServer {
  public:
   // `board` and `remote` (null in the embedded mode: registration is then
-  // refused) must outlive the server.
+  // refused) must outlive the server. `security`: TLS and the token its
+  // service requires (TransportSecurity::ForServer of `listen`).
   static absl::StatusOr<std::unique_ptr<CoordinatorServer>> Start(const std::string& listen,
+                                                                  const service::ServerSecurity& security,
                                                                   const std::string& run_id,
                                                                   const RunStatusBoard& board,
                                                                   RemoteEvaluator* remote);
@@ -34,7 +37,8 @@ class CoordinatorServer {
   const std::string& address() const { return address_; }
 
  private:
-  CoordinatorServer(const std::string& run_id, const RunStatusBoard& board, RemoteEvaluator* remote);
+  CoordinatorServer(const std::string& run_id, const RunStatusBoard& board, RemoteEvaluator* remote,
+                    const service::BearerTokenCheck& token);
 
   CoordinatorService service_;
   std::unique_ptr<grpc::Server> server_;

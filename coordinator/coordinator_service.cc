@@ -31,11 +31,12 @@ absl::StatusOr<std::string> ReachableWorkerAddress(const std::string& address, c
 }
 
 CoordinatorService::CoordinatorService(std::string run_id, WorkerRegistry* registry,
-                                       std::function<v1::RunStatus()> status)
-    : run_id_(std::move(run_id)), registry_(registry), status_(std::move(status)) {}
+                                       std::function<v1::RunStatus()> status, service::BearerTokenCheck token)
+    : run_id_(std::move(run_id)), registry_(registry), status_(std::move(status)), token_(std::move(token)) {}
 
 grpc::Status CoordinatorService::RegisterWorker(grpc::ServerContext* context, const v1::RegisterWorkerRequest* request,
                                                 v1::RegisterWorkerResponse* response) {
+  if (grpc::Status denied = token_.Check(*context); !denied.ok()) return denied;
   if (absl::Status version = wire::CheckProtocolVersion(request->protocol_version()); !version.ok()) {
     spdlog::warn("refused a worker registering as {}: {}", request->address(), std::string(version.message()));
     return service::ToGrpcStatus(version);
@@ -57,6 +58,7 @@ grpc::Status CoordinatorService::RegisterWorker(grpc::ServerContext* context, co
 
 grpc::Status CoordinatorService::Heartbeat(grpc::ServerContext* context, const v1::HeartbeatRequest* request,
                                            v1::HeartbeatResponse* response) {
+  if (grpc::Status denied = token_.Check(*context); !denied.ok()) return denied;
   if (registry_ == nullptr) {
     response->set_registered(false);
     return grpc::Status::OK;
@@ -67,7 +69,9 @@ grpc::Status CoordinatorService::Heartbeat(grpc::ServerContext* context, const v
   return grpc::Status::OK;
 }
 
-grpc::Status CoordinatorService::GetStatus(grpc::ServerContext*, const v1::StatusRequest*, v1::RunStatus* response) {
+grpc::Status CoordinatorService::GetStatus(grpc::ServerContext* context, const v1::StatusRequest*,
+                                           v1::RunStatus* response) {
+  if (grpc::Status denied = token_.Check(*context); !denied.ok()) return denied;
   *response = status_();
   return grpc::Status::OK;
 }

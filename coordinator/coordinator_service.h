@@ -9,6 +9,7 @@
 #include <string>
 
 #include "absl/status/statusor.h"
+#include "common/service/bearer_token.h"
 #include "coordinator/worker_registry.h"
 #include "grpcpp/grpcpp.h"
 #include "proto/v1/coordinator.grpc.pb.h"
@@ -19,7 +20,9 @@ class CoordinatorService final : public v1::Coordinator::Service {
  public:
   // `registry` may be null: the run evaluates in this process and takes no
   // workers (registration is refused). `status` builds GetStatus's answer.
-  CoordinatorService(std::string run_id, WorkerRegistry* registry, std::function<v1::RunStatus()> status);
+  // Every call must pass `token` first (UNAUTHENTICATED otherwise).
+  CoordinatorService(std::string run_id, WorkerRegistry* registry, std::function<v1::RunStatus()> status,
+                     service::BearerTokenCheck token = {});
 
   grpc::Status RegisterWorker(grpc::ServerContext* context, const v1::RegisterWorkerRequest* request,
                               v1::RegisterWorkerResponse* response) override;
@@ -32,6 +35,7 @@ class CoordinatorService final : public v1::Coordinator::Service {
   const std::string run_id_;
   WorkerRegistry* registry_;
   std::function<v1::RunStatus()> status_;
+  const service::BearerTokenCheck token_;
 };
 
 // The address at which to reach a worker that registered `address` from

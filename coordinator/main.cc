@@ -12,6 +12,7 @@
 //                           [--algorithm A] [--seed S] [--evaluations E] [--population P]
 //                           [--record-episodes] [--overwrite]
 //   neuroaction-coordinator --resume DIR [--local-workers N | --workers ADDR,...] [--listen HOST:PORT]
+// with, for either: [--tls-cert FILE --tls-key FILE] [--tls-ca FILE] [--token-file FILE] [--insecure]
 #include <string.h>
 
 #include <algorithm>
@@ -31,6 +32,7 @@
 #include "absl/strings/str_cat.h"
 #include "common/cli/command_line.h"
 #include "common/problem/local/local_evaluator.h"
+#include "common/service/security_flags.h"
 #include "coordinator/coordinator_server.h"
 #include "coordinator/experiment_config.h"
 #include "coordinator/experiment_run.h"
@@ -81,7 +83,9 @@ constexpr char kUsage[] =
     "                          [--worker-timeout S] [--batch-timeout S] [--dns-refresh S]\n"
     "                          [--algorithm A] [--seed S] [--evaluations E] [--population P]\n"
     "                          [--record-episodes] [--overwrite]\n"
-    "  neuroaction-coordinator --resume DIR [--local-workers N | --workers ...] [--listen HOST:PORT]";
+    "  neuroaction-coordinator --resume DIR [--local-workers N | --workers ...] [--listen HOST:PORT]\n"
+    "with, for either: [--tls-cert FILE --tls-key FILE] [--tls-ca FILE] [--token-file FILE] [--insecure]\n"
+    "Serving plaintext on a non-loopback --listen address needs --insecure (README.md, Securing a cluster).";
 
 int Fail(const absl::Status& status) {
   std::fprintf(stderr, "neuroaction-coordinator: %s\n", std::string(status.message()).c_str());
@@ -147,7 +151,8 @@ struct Evaluation {
   }
 };
 
-absl::StatusOr<Evaluation> MakeEvaluation(const neuroaction::problem::ProblemSpec& problem) {
+absl::StatusOr<Evaluation> MakeEvaluation(const neuroaction::problem::ProblemSpec& problem,
+                                          const neuroaction::service::TransportSecurity& security) {
   Evaluation evaluation;
   const std::string workers_flag = absl::GetFlag(FLAGS_workers);
   if (workers_flag.empty()) {
@@ -184,6 +189,7 @@ absl::StatusOr<Evaluation> MakeEvaluation(const neuroaction::problem::ProblemSpe
   coordinator::RemoteEvaluatorOptions options;
   options.worker_timeout_seconds = absl::GetFlag(FLAGS_worker_timeout);
   options.batch_timeout_seconds = absl::GetFlag(FLAGS_batch_timeout);
+  options.security = security;
   absl::StatusOr<std::unique_ptr<coordinator::RemoteEvaluator>> remote =
       coordinator::RemoteEvaluator::Create(problem, options);
   if (!remote.ok()) return remote.status();
@@ -194,12 +200,20 @@ absl::StatusOr<Evaluation> MakeEvaluation(const neuroaction::problem::ProblemSpe
 }
 
 int Run(const sigset_t& stop_signals) {
+  // Before the run directory is touched: unusable certificates or token, or
+  // a plaintext --listen that needs --insecure.
+  absl::StatusOr<neuroaction::service::TransportSecurity> security = neuroaction::service::LoadTransportSecurityFlags();
+  if (!security.ok()) return Fail(security.status());
+  const std::string listen = absl::GetFlag(FLAGS_listen);
+  absl::StatusOr<neuroaction::service::ServerSecurity> server_security = neuroaction::service::ServerSecurity();
+  if (!listen.empty()) server_security = security->ForServer(listen);
+  if (!server_security.ok()) return Fail(server_security.status());
   // Before any evaluation: a run directory that cannot be made, written or
   // locked, or that holds another run, stops the run here.
   absl::StatusOr<coordinator::PreparedRun> run = PrepareRun();
   if (!run.ok()) return Fail(run.status());
   const coordinator::ExperimentSettings& settings = run->settings;
-  absl::StatusOr<Evaluation> evaluation = MakeEvaluation(settings.problem);
+  absl::StatusOr<Evaluation> evaluation = MakeEvaluation(settings.problem, *security);
   if (!evaluation.ok()) return Fail(evaluation.status());
   coordinator::RemoteEvaluator* remote = evaluation->remote.get();
   coordinator::InterruptibleEvaluator evaluator(evaluation->evaluator());
@@ -210,12 +224,13 @@ int Run(const sigset_t& stop_signals) {
   coordinator::RunStatusBoard board(run_id.empty() ? run->directory : run_id, settings.algorithm,
                                     settings.evaluations, /*checkpointed=*/true);
   std::unique_ptr<coordinator::CoordinatorServer> server;
-  if (const std::string listen = absl::GetFlag(FLAGS_listen); !listen.empty()) {
+  if (!listen.empty()) {
     absl::StatusOr<std::unique_ptr<coordinator::CoordinatorServer>> started =
-        coordinator::CoordinatorServer::Start(listen, board.Snapshot(false).run_id(), board, remote);
+        coordinator::CoordinatorServer::Start(listen, *server_security, board.Snapshot(false).run_id(), board, remote);
     if (!started.ok()) return Fail(started.status());
     server = *std::move(started);
-    spdlog::info("serving registration, status and health on {}", server->address());
+    spdlog::info("serving registration, status and health on {} ({})", server->address(),
+                 server_security->description);
   }
 
   std::atomic<bool> interrupted{false};

@@ -174,7 +174,7 @@ RemoteEvaluatorStats RemoteEvaluator::stats() const {
 
 std::shared_ptr<WorkerClient> RemoteEvaluator::ClientFor(const std::string& address) {
   std::shared_ptr<WorkerClient>& client = clients_[address];
-  if (!client) client = std::make_shared<WorkerClient>(address);
+  if (!client) client = std::make_shared<WorkerClient>(address, options_.security);
   return client;
 }
 

@@ -31,6 +31,7 @@
 
 #include "absl/status/statusor.h"
 #include "common/problem/evaluator.h"
+#include "common/service/transport_security.h"
 #include "coordinator/batch_scheduler.h"
 #include "coordinator/worker_pool.h"
 #include "coordinator/worker_registry.h"
@@ -52,6 +53,8 @@ struct RemoteEvaluatorOptions {
   double probe_timeout_seconds = 2;
   // How long an Evaluate call waits while no worker is ready before it fails.
   double worker_timeout_seconds = 60;
+  // TLS and token of the channels to workers; default: plaintext, no token.
+  service::TransportSecurity security;
 };
 
 // Where the time of distributed evaluation goes (for benchmarks).

@@ -16,7 +16,7 @@ std::chrono::system_clock::time_point Deadline(double timeout_seconds) {
          std::chrono::duration_cast<std::chrono::system_clock::duration>(std::chrono::duration<double>(timeout_seconds));
 }
 
-std::shared_ptr<grpc::Channel> MakeChannel(const std::string& address) {
+std::shared_ptr<grpc::Channel> MakeChannel(const std::string& address, const service::TransportSecurity& security) {
   grpc::ChannelArguments arguments;
   arguments.SetMaxReceiveMessageSize(wire::kMaxMessageBytes);
   arguments.SetMaxSendMessageSize(wire::kMaxMessageBytes);
@@ -28,7 +28,7 @@ std::shared_ptr<grpc::Channel> MakeChannel(const std::string& address) {
   // Each worker address gets its own connection, even when two workers'
   // channels would otherwise share one subchannel.
   arguments.SetInt(GRPC_ARG_USE_LOCAL_SUBCHANNEL_POOL, 1);
-  return grpc::CreateCustomChannel(address, grpc::InsecureChannelCredentials(), arguments);
+  return security.MakeChannel(address, arguments);
 }
 
 }  // namespace
@@ -38,8 +38,8 @@ EvaluateRpc::~EvaluateRpc() = default;
 
 void EvaluateRpc::Cancel() { context_->TryCancel(); }
 
-WorkerClient::WorkerClient(const std::string& address)
-    : address_(address), channel_(MakeChannel(address)), stub_(v1::Worker::NewStub(channel_)) {}
+WorkerClient::WorkerClient(const std::string& address, const service::TransportSecurity& security)
+    : address_(address), channel_(MakeChannel(address, security)), stub_(v1::Worker::NewStub(channel_)) {}
 
 WorkerClient::~WorkerClient() = default;
 

@@ -12,6 +12,7 @@
 
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
+#include "common/service/transport_security.h"
 #include "proto/v1/evaluation.grpc.pb.h"
 
 namespace grpc {
@@ -39,7 +40,8 @@ class EvaluateRpc {
 
 class WorkerClient {
  public:
-  explicit WorkerClient(const std::string& address);
+  // The channel is secured as `security` says (TLS, token).
+  WorkerClient(const std::string& address, const service::TransportSecurity& security);
   ~WorkerClient();
 
   const std::string& address() const { return address_; }

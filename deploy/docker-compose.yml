@@ -16,10 +16,16 @@
 # default deploy/k8s/experiment.json), NEUROACTION_RUN (run directory name in
 # the volume), NEUROACTION_WORKER_THREADS, NEUROACTION_STATUS_PORT (host port
 # for `neuroaction-status --coordinator 127.0.0.1:PORT`).
+#
+# The processes talk plaintext on the compose network, hence --insecure (a
+# non-loopback --listen refuses plaintext without it); to encrypt and
+# authenticate, mount certificates and a token and pass --tls-cert, --tls-key,
+# --tls-ca and --token-file instead (README.md, Securing a cluster).
 services:
   worker:
     image: ${NEUROACTION_IMAGE:-localhost/neuroaction:latest}
-    command: ["neuroaction-worker", "--listen", "0.0.0.0:50051", "--threads", "${NEUROACTION_WORKER_THREADS:-1}"]
+    command: ["neuroaction-worker", "--listen", "0.0.0.0:50051", "--threads", "${NEUROACTION_WORKER_THREADS:-1}",
+              "--insecure"]
     deploy:
       replicas: 3
     # SIGTERM lets a worker finish its in-flight batch (up to 25 s, its
@@ -39,7 +45,7 @@ services:
     image: ${NEUROACTION_IMAGE:-localhost/neuroaction:latest}
     command: ["neuroaction-coordinator", "--config", "/etc/neuroaction/experiment.json",
               "--out", "/runs/${NEUROACTION_RUN:-compose}",
-              "--workers", "dns:///worker:50051", "--listen", "0.0.0.0:50050"]
+              "--workers", "dns:///worker:50051", "--listen", "0.0.0.0:50050", "--insecure"]
     depends_on:
       - worker
     volumes:

@@ -20,6 +20,8 @@ if [ "${1:-}" != --build-only ]; then
     podman podman-compose runc netavark aardvark-dns iptables debootstrap
     slurmctld slurmd slurm-client munge
     python3-kubernetes
+    # Cluster security tests make their certificates with the openssl tool.
+    openssl
     # `neuroaction report` draws its plots with gnuplot's pngcairo terminal.
     gnuplot-nox
   )

@@ -5,4 +5,4 @@
 add_executable(neuroaction-worker main.cc)
 neuroaction_strict(neuroaction-worker)
 target_link_libraries(neuroaction-worker PRIVATE
-  neuroaction_service neuroaction_cli absl::flags absl::strings spdlog::spdlog)
+  neuroaction_service neuroaction_security_flags neuroaction_cli absl::flags absl::strings spdlog::spdlog)

@@ -5,6 +5,7 @@
 //
 //   neuroaction-worker --listen HOST:PORT [--threads T] [--coordinator ADDR]
 //                      [--advertise HOST:PORT] [--grace SECONDS]
+//                      [--tls-cert FILE --tls-key FILE [--tls-ca FILE]] [--token-file FILE] [--insecure]
 #include <pthread.h>
 #include <signal.h>
 #include <unistd.h>
@@ -23,6 +24,7 @@
 #include "common/cli/command_line.h"
 #include "common/service/grpc_server.h"
 #include "common/service/registration_client.h"
+#include "common/service/security_flags.h"
 #include "common/service/worker_service.h"
 #include "spdlog/sinks/stdout_color_sinks.h"
 #include "spdlog/spdlog.h"
@@ -82,17 +84,24 @@ int Run(const sigset_t& stop_signals) {
     }
   }
 
+  absl::StatusOr<service::TransportSecurity> security = service::LoadTransportSecurityFlags();
+  if (!security.ok()) return Usage(std::string(security.status().message()));
+  absl::StatusOr<service::ServerSecurity> server_security = security->ForServer(listen);
+  if (!server_security.ok()) return Usage(std::string(server_security.status().message()));
+
   service::WorkerOptions options;
   options.threads = threads;
   options.worker_id = service::DefaultWorkerId();
+  options.token = server_security->token;
   service::WorkerService worker(options);
-  absl::StatusOr<service::RunningServer> server = service::StartServer(listen, {&worker});
+  absl::StatusOr<service::RunningServer> server = service::StartServer(listen, {&worker}, *server_security);
   if (!server.ok()) {
     spdlog::error("{}", std::string(server.status().message()));
     return 1;
   }
   spdlog::info("listening on {}", server->address);
-  spdlog::info("worker {} evaluating on {} threads", options.worker_id, threads);
+  spdlog::info("worker {} evaluating on {} threads; calls: {}", options.worker_id, threads,
+               server_security->description);
 
   std::unique_ptr<service::RegistrationClient> registration;
   if (std::string coordinator = absl::GetFlag(FLAGS_coordinator); !coordinator.empty()) {
@@ -101,6 +110,7 @@ int Run(const sigset_t& stop_signals) {
     join.address = AdvertisedAddress(server->address);
     join.threads = threads;
     join.worker_id = options.worker_id;
+    join.security = *security;
     registration = std::make_unique<service::RegistrationClient>(join);
   }
 
@@ -121,7 +131,9 @@ int Run(const sigset_t& stop_signals) {
 constexpr char kUsage[] =
     "Serves the NeuroAction evaluation service (neuroaction.v1.Worker) until SIGTERM/SIGINT.\n"
     "  neuroaction-worker --listen HOST:PORT [--threads T] [--coordinator ADDR]\n"
-    "                     [--advertise HOST:PORT] [--grace SECONDS]";
+    "                     [--advertise HOST:PORT] [--grace SECONDS]\n"
+    "                     [--tls-cert FILE --tls-key FILE [--tls-ca FILE]] [--token-file FILE] [--insecure]\n"
+    "Serving plaintext on a non-loopback --listen address needs --insecure (README.md, Securing a cluster).";
 
 int main(int argc, char** argv) {
   const neuroaction::cli::CommandLine command_line = neuroaction::cli::ParseCommandLine(argc, argv, kUsage);

@@ -3,7 +3,8 @@
 // the server runs, NOT_SERVING once it shuts down) and server reflection, so
 // stock tools (grpcurl, grpc_health_probe, Kubernetes gRPC probes) can
 // inspect a worker or coordinator without our .proto files; messages up to
-// wire::kMaxMessageBytes either way.
+// wire::kMaxMessageBytes either way. Plaintext or TLS as the credentials say
+// (TransportSecurity::ForServer, common/service/transport_security.h).
 #pragma once
 
 #include <memory>
@@ -11,8 +12,10 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
-#include "grpcpp/server.h"
+#include "common/service/host_port.h"
 #include "grpcpp/impl/service_type.h"
+#include "common/service/transport_security.h"
+#include "grpcpp/server.h"
 
 namespace neuroaction::service {
 
@@ -25,11 +28,9 @@ struct RunningServer {
 
 // `listen` is HOST:PORT ("127.0.0.1:0", "0.0.0.0:50051", "[::]:7000");
 // InvalidArgument when it is not of that form, Unavailable when the port
-// cannot be bound. The services must outlive the server.
-absl::StatusOr<RunningServer> StartServer(const std::string& listen, const std::vector<grpc::Service*>& services);
-
-// Splits HOST:PORT (IPv6 hosts in brackets) into its host and port;
-// InvalidArgument naming the address otherwise. The port may be 0.
-absl::Status SplitHostPort(const std::string& address, std::string* host, int* port);
+// cannot be bound (or the TLS certificate and key cannot be used). The
+// services must outlive the server.
+absl::StatusOr<RunningServer> StartServer(const std::string& listen, const std::vector<grpc::Service*>& services,
+                                          const ServerSecurity& security);
 
 }  // namespace neuroaction::service

@@ -5,8 +5,6 @@
 #include <utility>
 
 #include "grpcpp/client_context.h"
-#include "grpcpp/create_channel.h"
-#include "grpcpp/security/credentials.h"
 #include "proto/v1/evaluation.pb.h"
 #include "spdlog/spdlog.h"
 
@@ -29,7 +27,7 @@ void SetDeadline(grpc::ClientContext& context, double seconds) {
 
 RegistrationClient::RegistrationClient(RegistrationOptions options)
     : options_(std::move(options)),
-      stub_(v1::Coordinator::NewStub(grpc::CreateChannel(options_.coordinator, grpc::InsecureChannelCredentials()))),
+      stub_(v1::Coordinator::NewStub(options_.security.MakeChannel(options_.coordinator))),
       thread_([this] { Run(); }) {}
 
 RegistrationClient::~RegistrationClient() { Stop(); }

@@ -12,6 +12,7 @@
 #include <string>
 #include <thread>
 
+#include "common/service/transport_security.h"
 #include "proto/v1/coordinator.grpc.pb.h"
 
 namespace neuroaction::service {
@@ -23,6 +24,8 @@ struct RegistrationOptions {
   std::string worker_id;
   // Deadline of each RegisterWorker / Heartbeat call.
   double rpc_timeout_seconds = 5;
+  // TLS and token of the channel to the coordinator.
+  TransportSecurity security;
 };
 
 class RegistrationClient {

@@ -42,7 +42,9 @@ std::string DefaultWorkerId() {
 WorkerService::WorkerService(WorkerOptions options)
     : options_(std::move(options)), problems_(options_.cached_problems, options_.threads) {}
 
-grpc::Status WorkerService::GetInfo(grpc::ServerContext*, const v1::WorkerInfoRequest*, v1::WorkerInfo* response) {
+grpc::Status WorkerService::GetInfo(grpc::ServerContext* context, const v1::WorkerInfoRequest*,
+                                    v1::WorkerInfo* response) {
+  if (grpc::Status denied = options_.token.Check(*context); !denied.ok()) return denied;
   response->set_protocol_version(v1::PROTOCOL_VERSION);
   response->set_threads(options_.threads);
   response->set_worker_id(options_.worker_id.empty() ? DefaultWorkerId() : options_.worker_id);
@@ -80,6 +82,7 @@ absl::StatusOr<std::shared_ptr<const CachedProblem>> WorkerService::ResolveProbl
 grpc::Status WorkerService::Evaluate(grpc::ServerContext* context, const v1::EvaluateRequest* request,
                                      v1::EvaluateResponse* response) {
   const auto start = std::chrono::steady_clock::now();
+  if (grpc::Status denied = options_.token.Check(*context); !denied.ok()) return denied;
   if (absl::Status s = wire::CheckProtocolVersion(request->protocol_version()); !s.ok()) return Refuse(*context, s);
   if (absl::Status s = wire::ValidateBatchShape(*request, options_.limits); !s.ok()) return Refuse(*context, s);
   absl::StatusOr<std::shared_ptr<const CachedProblem>> problem = ResolveProblem(*request);

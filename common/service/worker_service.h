@@ -4,7 +4,9 @@
 // gives for the same (problem, vector, seeds) in the coordinator's process.
 //
 // An Evaluate request is checked in this order, and nothing runs unless all
-// checks pass:
+// checks pass (GetInfo: the token only):
+//   bearer token (--token-file)   UNAUTHENTICATED when required and missing
+//                                 or wrong (bearer_token.h)
 //   protocol_version              FAILED_PRECONDITION when not ours
 //   batch shape and size          INVALID_ARGUMENT (wire::ValidateBatchShape)
 //   problem, or problem_hash      INVALID_ARGUMENT for a bad spec;
@@ -24,6 +26,7 @@
 #include <mutex>
 #include <string>
 
+#include "common/service/bearer_token.h"
 #include "common/service/problem_cache.h"
 #include "common/wire/request_validation.h"
 #include "proto/v1/evaluation.grpc.pb.h"
@@ -36,6 +39,8 @@ struct WorkerOptions {
   wire::RequestLimits limits;
   // Reported by GetInfo; the default is host:pid:start time.
   std::string worker_id;
+  // The token callers must send; default: none.
+  BearerTokenCheck token;
 };
 
 // host:pid:unix start time, unique per process.

@@ -36,10 +36,10 @@ spec:
               out="/runs/${RUN_NAME}"
               workers="dns:///neuroaction-worker:50051"
               if [ -f "$out/run.sqlite" ] && [ ! -f "$out/summary.json" ]; then
-                exec neuroaction-coordinator --resume "$out" --workers "$workers" --listen 0.0.0.0:50050
+                exec neuroaction-coordinator --resume "$out" --workers "$workers" --listen 0.0.0.0:50050 --insecure
               fi
               exec neuroaction-coordinator --config /etc/neuroaction/experiment.json --out "$out" \
-                --workers "$workers" --listen 0.0.0.0:50050
+                --workers "$workers" --listen 0.0.0.0:50050 --insecure
           ports:
             - name: grpc
               containerPort: 50050

@@ -29,8 +29,10 @@ spec:
         - name: worker
           image: neuroaction
           command: ["neuroaction-worker"]
-          # One evaluation thread per requested CPU.
-          args: ["--listen", "0.0.0.0:50051", "--threads", "2"]
+          # One evaluation thread per requested CPU. Plaintext inside the
+          # cluster network (--insecure); for TLS see README.md, Securing a
+          # cluster (Kubernetes' native gRPC probes speak plaintext only).
+          args: ["--listen", "0.0.0.0:50051", "--threads", "2", "--insecure"]
           ports:
             - name: grpc
               containerPort: 50051

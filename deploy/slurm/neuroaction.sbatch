@@ -16,6 +16,10 @@
 #   NEUROACTION_PORT         first worker port on each node (default 50051)
 #   NEUROACTION_STATUS_PORT  the coordinator's status/health port (default 50050)
 #   NEUROACTION_LISTEN_HOST  interface the processes bind (default 0.0.0.0)
+#   NEUROACTION_SECURITY     security flags of every process (default --insecure:
+#                            plaintext on the cluster network), e.g. "--tls-cert
+#                            node.pem --tls-key node.key --tls-ca ca.pem --token-file
+#                            token" (README.md, Securing a cluster); split on spaces
 # Running more tasks than a node has CPUs needs `sbatch --overcommit`; the
 # steps then overcommit too.
 #SBATCH --job-name=neuroaction
@@ -36,6 +40,7 @@ port=${NEUROACTION_PORT:-50051}
 status_port=${NEUROACTION_STATUS_PORT:-50050}
 listen_host=${NEUROACTION_LISTEN_HOST:-0.0.0.0}
 threads=${SLURM_CPUS_PER_TASK:-1}
+read -ra security <<<"${NEUROACTION_SECURITY:---insecure}"
 step_flags=(--overlap)
 if [ -n "${SLURM_OVERCOMMIT:-}" ]; then step_flags+=(--overcommit); fi
 
@@ -64,8 +69,8 @@ echo "neuroaction: ${#addresses[@]} workers ($workers), $threads threads each"
 echo "neuroaction: coordinator status at ${coordinator_host:-${nodes[0]}}:$status_port, run directory $out"
 
 srun "${step_flags[@]}" --job-name=neuroaction-worker --ntasks="$SLURM_NTASKS" --cpus-per-task="$threads" \
-  --kill-on-bad-exit=0 bash -c 'exec "$0" --listen "$1:$(($2 + SLURM_LOCALID))" --threads "$3"' \
-  "$bin/neuroaction-worker" "$listen_host" "$port" "$threads" &
+  --kill-on-bad-exit=0 bash -c 'exec "$0" --listen "$1:$(($2 + SLURM_LOCALID))" --threads "$3" "${@:4}"' \
+  "$bin/neuroaction-worker" "$listen_host" "$port" "$threads" "${security[@]}" &
 workers_srun=$!
 # Stopping: SIGTERM to the workers themselves (scancel --signal on their step;
 # a signalled srun would SIGKILL them), which finish or hand back their batch.
@@ -79,7 +84,8 @@ trap stop_workers EXIT
 
 status=0
 srun "${step_flags[@]}" --ntasks=1 --nodes=1 --cpus-per-task=1 \
-  "$bin/neuroaction-coordinator" --out "$out" --workers "$workers" --listen "$listen_host:$status_port" "$@" ||
+  "$bin/neuroaction-coordinator" --out "$out" --workers "$workers" --listen "$listen_host:$status_port" \
+  "${security[@]}" "$@" ||
   status=$?
 echo "neuroaction: coordinator exited with $status"
 exit "$status"

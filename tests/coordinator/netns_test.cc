@@ -85,7 +85,8 @@ TEST_F(NetnsTest, ALinkCutMidRunIsNoticedByTheDeadlineAndChangesNothing) {
   for (int w = 1; w <= 2; ++w) {
     processes_.push_back(std::make_unique<ChildProcess>(
         std::vector<std::string>{"/usr/sbin/ip", "netns", "exec", namespaces_[static_cast<size_t>(w - 1)],
-                                 kBin + "/neuroaction-worker", "--listen", WorkerAddress(w), "--threads", "1"},
+                                 kBin + "/neuroaction-worker", "--listen", WorkerAddress(w), "--threads", "1",
+                                 "--insecure"},  // a veth address: plaintext off loopback
         Path("worker" + std::to_string(w) + ".out"), Path("worker" + std::to_string(w) + ".err")));
   }
   const int status_port = neuroaction::testing::FreePortRange(1);

@@ -73,7 +73,8 @@ TEST_F(K8sManifestsTest, WorkersSitBehindAHeadlessServiceTheCoordinatorResolves)
   const json& port = service["spec"]["ports"][0];
   const json& worker = deployment["spec"]["template"]["spec"]["containers"][0];
   EXPECT_EQ(port["targetPort"], worker["ports"][0]["name"]);
-  EXPECT_EQ(worker["args"], (json{"--listen", "0.0.0.0:" + std::to_string(port["port"].get<int>()), "--threads", "2"}));
+  EXPECT_EQ(worker["args"], (json{"--listen", "0.0.0.0:" + std::to_string(port["port"].get<int>()), "--threads", "2",
+                                  "--insecure"}));
 
   const json& job = Object("Job", "neuroaction-coordinator");
   const std::string script = job["spec"]["template"]["spec"]["containers"][0]["args"][0];

@@ -21,3 +21,15 @@ add_dependencies(service_worker_process_test neuroaction-worker)
 neuroaction_test(service_registration_test SOURCES registration_test.cc LIBS neuroaction_proto_services)
 add_dependencies(service_registration_test neuroaction-worker)
 neuroaction_test(service_problem_cache_test SOURCES problem_cache_test.cc LIBS neuroaction_service)
+# Cluster security (TLS, mutual TLS, the bearer token, --insecure): the
+# refusals of TransportSecurity, then real coordinator, worker, status and
+# health processes with certificates made by openssl at test time.
+neuroaction_test(service_transport_security_test SOURCES transport_security_test.cc
+  LIBS neuroaction_transport_security)
+neuroaction_test(service_cluster_security_test SOURCES cluster_security_test.cc
+  LIBS nlohmann_json::nlohmann_json SQLite::SQLite3)
+foreach(binary neuroaction-coordinator neuroaction-worker neuroaction-status neuroaction-health)
+  if(TARGET ${binary})
+    add_dependencies(service_cluster_security_test ${binary})
+  endif()
+endforeach()

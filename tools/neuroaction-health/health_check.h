@@ -9,6 +9,7 @@
 #include "absl/status/statusor.h"
 #include "absl/strings/string_view.h"
 #include "absl/time/time.h"
+#include "common/service/transport_security.h"
 
 namespace neuroaction::health {
 
@@ -21,8 +22,10 @@ absl::string_view ServingStatusName(ServingStatus status);
 // The server's answer for `service` ("" = the server as a whole), or why there
 // is none: UNAVAILABLE when nothing answers at `address`, DEADLINE_EXCEEDED
 // after `timeout`, NOT_FOUND for a service the server does not know,
-// UNIMPLEMENTED when it serves no health service.
+// UNIMPLEMENTED when it serves no health service. The channel is secured
+// as `security` says (default: plaintext).
 absl::StatusOr<ServingStatus> CheckHealth(const std::string& address, const std::string& service,
-                                          absl::Duration timeout);
+                                          absl::Duration timeout,
+                                          const service::TransportSecurity& security = service::TransportSecurity());
 
 }  // namespace neuroaction::health

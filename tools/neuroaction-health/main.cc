@@ -3,13 +3,17 @@
 // and scripts. Prints the serving status; exits 0 for SERVING, 1 otherwise
 // (including no answer, with the reason on stderr), 2 on bad usage.
 //
-//   neuroaction-health [--service NAME] [--timeout 2s] HOST:PORT
+//   neuroaction-health [--service NAME] [--timeout 2s] [--tls-ca FILE [--tls-cert FILE --tls-key FILE]] HOST:PORT
+//
+// The health service needs no token (probes carry none); a server with
+// mutual TLS wants the client certificate all the same.
 #include <cstdio>
 #include <string>
 
 #include "absl/flags/flag.h"
 #include "absl/time/time.h"
 #include "common/cli/command_line.h"
+#include "common/service/security_flags.h"
 #include "tools/neuroaction-health/health_check.h"
 
 ABSL_FLAG(std::string, service, "", "Service to ask about; empty = the server as a whole");
@@ -19,7 +23,7 @@ namespace {
 
 constexpr char kUsage[] =
     "Asks a gRPC server's standard health service whether it serves.\n"
-    "  neuroaction-health [--service NAME] [--timeout 2s] HOST:PORT\n"
+    "  neuroaction-health [--service NAME] [--timeout 2s] [--tls-ca FILE [--tls-cert FILE --tls-key FILE]] HOST:PORT\n"
     "Prints SERVING, NOT_SERVING, SERVICE_UNKNOWN or UNKNOWN; exit 0 only for SERVING.";
 
 }  // namespace
@@ -38,8 +42,14 @@ int main(int argc, char** argv) {
                  absl::FormatDuration(timeout).c_str());
     return 2;
   }
+  const absl::StatusOr<neuroaction::service::TransportSecurity> security =
+      neuroaction::service::LoadTransportSecurityFlags();
+  if (!security.ok()) {
+    std::fprintf(stderr, "neuroaction-health: %s\n", std::string(security.status().message()).c_str());
+    return 2;
+  }
   const absl::StatusOr<neuroaction::health::ServingStatus> status =
-      neuroaction::health::CheckHealth(command_line.positional[1], absl::GetFlag(FLAGS_service), timeout);
+      neuroaction::health::CheckHealth(command_line.positional[1], absl::GetFlag(FLAGS_service), timeout, *security);
   if (!status.ok()) {
     std::fprintf(stderr, "neuroaction-health: %s\n", status.status().ToString().c_str());
     return 1;

@@ -10,4 +10,4 @@ target_link_libraries(neuroaction_status_report
 add_executable(neuroaction-status main.cc)
 neuroaction_strict(neuroaction-status)
 target_link_libraries(neuroaction-status PRIVATE
-  neuroaction_status_report neuroaction_cli neuroaction_proto_services gRPC::grpc++ absl::flags absl::strings)
+  neuroaction_status_report neuroaction_cli neuroaction_security_flags neuroaction_proto_services gRPC::grpc++ absl::flags absl::strings)

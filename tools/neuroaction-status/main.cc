@@ -1,6 +1,7 @@
 // neuroaction-status: asks a running coordinator how its run is doing.
 //
 //   neuroaction-status --coordinator HOST:PORT [--json] [--watch SECONDS] [--timeout SECONDS]
+//                      [--tls-ca FILE [--tls-cert FILE --tls-key FILE]] [--token-file FILE]
 //
 // Prints a table (or, with --json, one JSON object per query on one line);
 // --watch asks again every SECONDS until the run has finished or failed.
@@ -12,6 +13,7 @@
 #include "absl/flags/flag.h"
 #include "absl/strings/str_cat.h"
 #include "common/cli/command_line.h"
+#include "common/service/security_flags.h"
 #include "grpcpp/grpcpp.h"
 #include "proto/v1/coordinator.grpc.pb.h"
 #include "tools/neuroaction-status/status_report.h"
@@ -25,7 +27,8 @@ namespace {
 
 constexpr char kUsage[] =
     "Shows the status of a running NeuroAction experiment.\n"
-    "  neuroaction-status --coordinator HOST:PORT [--json] [--watch SECONDS] [--timeout SECONDS]";
+    "  neuroaction-status --coordinator HOST:PORT [--json] [--watch SECONDS] [--timeout SECONDS]\n"
+    "                     [--tls-ca FILE [--tls-cert FILE --tls-key FILE]] [--token-file FILE]";
 
 int Usage(const std::string& message) {
   std::fprintf(stderr, "neuroaction-status: %s (see --help)\n", message.c_str());
@@ -47,7 +50,10 @@ int main(int argc, char** argv) {
   if (!(watch >= 0)) return Usage(absl::StrCat("--watch = ", watch, ": expected seconds >= 0"));
   if (!(timeout > 0)) return Usage(absl::StrCat("--timeout = ", timeout, ": expected seconds > 0"));
 
-  auto stub = neuroaction::v1::Coordinator::NewStub(grpc::CreateChannel(address, grpc::InsecureChannelCredentials()));
+  const absl::StatusOr<neuroaction::service::TransportSecurity> security =
+      neuroaction::service::LoadTransportSecurityFlags();
+  if (!security.ok()) return Usage(std::string(security.status().message()));
+  auto stub = neuroaction::v1::Coordinator::NewStub(security->MakeChannel(address));
   for (bool first = true;; first = false) {
     grpc::ClientContext context;
     context.set_deadline(std::chrono::system_clock::now() +
@@ -56,8 +62,11 @@ int main(int argc, char** argv) {
     neuroaction::v1::RunStatus status;
     const grpc::Status rpc = stub->GetStatus(&context, neuroaction::v1::StatusRequest(), &status);
     if (!rpc.ok()) {
-      std::fprintf(stderr, "neuroaction-status: %s coordinator at %s: %s\n", first ? "cannot reach the" : "lost the",
-                   address.c_str(), rpc.error_message().c_str());
+      const char* what = rpc.error_code() == grpc::StatusCode::UNAUTHENTICATED ? "refused by the"
+                         : first                                             ? "cannot reach the"
+                                                                             : "lost the";
+      std::fprintf(stderr, "neuroaction-status: %s coordinator at %s: %s\n", what, address.c_str(),
+                   rpc.error_message().c_str());
       return 1;
     }
     if (absl::GetFlag(FLAGS_json)) {
