@@ -24,6 +24,9 @@ if [ "${1:-}" != --build-only ]; then
     openssl
     # `neuroaction report` draws its plots with gnuplot's pngcairo terminal.
     gnuplot-nox
+    # tests/fuzz/run.sh (CI's fuzz stage): clang 14 with its libFuzzer,
+    # ASan and UBSan runtimes.
+    clang libclang-rt-14-dev
   )
   # `kubectl kustomize` renders deploy/k8s; any kubectl will do, Debian's
   # kubernetes-client when there is none (it conflicts with other kubectl packages).

@@ -39,10 +39,11 @@ endif()
 # 4% of the instructions per step (docs/benchmarks.md). Floating point is
 # unaffected: no fast-math, no contraction. One partition keeps the .symver
 # directive of numerics.h next to the calls it renames. Off in sanitizer
-# builds, where it only slows the link.
+# and fuzz builds, where it only slows the link (and clang has no
+# -flto-partition).
 include(CheckIPOSupported)
 check_ipo_supported(RESULT neuroaction_highway_ipo OUTPUT neuroaction_highway_ipo_error LANGUAGES CXX)
-if(neuroaction_highway_ipo AND NOT NEUROACTION_SANITIZE)
+if(neuroaction_highway_ipo AND NOT NEUROACTION_SANITIZE AND NOT NEUROACTION_FUZZ)
   set_property(TARGET neuroaction_highway PROPERTY INTERPROCEDURAL_OPTIMIZATION TRUE)
   target_link_options(neuroaction_highway INTERFACE -flto-partition=one)
 endif()

@@ -8,6 +8,7 @@
 
 #include "common/service/worker_service.h"
 #include "common/wire/request_validation.h"
+#include "google/protobuf/stubs/logging.h"
 #include "grpcpp/server_context.h"
 #include "proto/v1/evaluation.pb.h"
 #include "spdlog/spdlog.h"
@@ -45,6 +46,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace neuroaction;
   static const bool quiet = [] {
     spdlog::set_level(spdlog::level::off);  // a refusal logs a warning per input
+    google::protobuf::SetLogHandler(nullptr);  // so does a string field that is not UTF-8
     return true;
   }();
   (void)quiet;
