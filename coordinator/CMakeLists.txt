@@ -38,6 +38,7 @@ add_library(neuroaction_coordinator_remote
   coordinator_service.cc
   run_status.cc
   coordinator_server.cc
+  run_evaluator.cc
 )
 neuroaction_strict(neuroaction_coordinator_remote)
 target_include_directories(neuroaction_coordinator_remote PUBLIC ${PROJECT_SOURCE_DIR})
@@ -46,11 +47,18 @@ target_link_libraries(neuroaction_coordinator_remote
     Eigen3::Eigen absl::status absl::statusor
   PRIVATE neuroaction_service neuroaction_wire neuroaction_policy absl::strings absl::str_format spdlog::spdlog)
 
+# The flags that choose a run's evaluator, shared by neuroaction-coordinator
+# and `neuroaction experiment` (absl flags are process-wide: defined once).
+add_library(neuroaction_evaluation_flags evaluation_flags.cc)
+neuroaction_strict(neuroaction_evaluation_flags)
+target_include_directories(neuroaction_evaluation_flags PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(neuroaction_evaluation_flags PUBLIC neuroaction_coordinator_remote PRIVATE absl::flags absl::strings)
+
 add_executable(neuroaction-coordinator main.cc)
 neuroaction_strict(neuroaction-coordinator)
 target_link_libraries(neuroaction-coordinator PRIVATE
   neuroaction_coordinator neuroaction_coordinator_remote neuroaction_problem_local neuroaction_cli
-  neuroaction_security_flags absl::flags
+  neuroaction_security_flags neuroaction_evaluation_flags absl::flags
   absl::strings spdlog::spdlog)
 
 add_subdirectory(report)

@@ -24,42 +24,30 @@
 #include <memory>
 #include <optional>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "absl/flags/flag.h"
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
 #include "common/cli/command_line.h"
-#include "common/problem/local/local_evaluator.h"
 #include "common/service/security_flags.h"
 #include "coordinator/coordinator_server.h"
 #include "coordinator/experiment_config.h"
+#include "coordinator/evaluation_flags.h"
 #include "coordinator/experiment_run.h"
 #include "coordinator/interruptible_evaluator.h"
 #include "coordinator/remote_evaluator.h"
+#include "coordinator/run_evaluator.h"
 #include "coordinator/run_directory.h"
 #include "coordinator/run_status.h"
 #include "coordinator/signal_watcher.h"
-#include "coordinator/worker_discovery.h"
 #include "spdlog/sinks/stdout_color_sinks.h"
 #include "spdlog/spdlog.h"
 
 ABSL_FLAG(std::string, config, "", "Experiment config (JSON, proto/experiment.proto); default: the paper's settings");
 ABSL_FLAG(std::string, out, "", "Output directory (created if missing); required");
-ABSL_FLAG(int, local_workers, 0, "Evaluation threads in this process; 0 = one per hardware thread");
-ABSL_FLAG(std::string, workers, "",
-          "Evaluate on neuroaction-worker processes instead: HOST:PORT,HOST:PORT,... and/or dns:///NAME:PORT (every "
-          "address of NAME, re-resolved every --dns-refresh s), or 'registered' (only workers started with "
-          "--coordinator, which needs --listen)");
 ABSL_FLAG(std::string, listen, "",
           "HOST:PORT to serve worker registration, heartbeats, status (neuroaction-status), health and reflection");
-ABSL_FLAG(double, worker_timeout, 60,
-          "Seconds the run waits while no worker is ready before it fails (the checkpoint stays for --resume)");
-ABSL_FLAG(double, batch_timeout, 30,
-          "Deadline in seconds of one batch sent to a worker; a worker that misses it is marked failed and its "
-          "batch goes to others");
-ABSL_FLAG(double, dns_refresh, 5, "Seconds between two resolutions of a dns:/// worker name");
 ABSL_FLAG(std::optional<std::string>, algorithm, std::nullopt, "Overrides the config's algorithm");
 ABSL_FLAG(std::optional<uint64_t>, seed, std::nullopt, "Overrides the config's run seed");
 ABSL_FLAG(std::optional<int>, evaluations, std::nullopt, "Overrides the config's evaluation budget");
@@ -108,7 +96,7 @@ absl::StatusOr<coordinator::ExperimentSettings> NewExperiment() {
 
 // The run directory: a new run of --config and the overrides in --out, or
 // the run in --resume as its store recorded it; locked and writable.
-absl::StatusOr<coordinator::PreparedRun> PrepareRun() {
+absl::StatusOr<coordinator::PreparedRun> PrepareRun(const coordinator::EvaluationChoice& evaluation) {
   const std::string resume = absl::GetFlag(FLAGS_resume);
   const std::string out = absl::GetFlag(FLAGS_out);
   if (!resume.empty()) {
@@ -125,10 +113,7 @@ absl::StatusOr<coordinator::PreparedRun> PrepareRun() {
   absl::StatusOr<coordinator::ExperimentSettings> settings = NewExperiment();
   if (!settings.ok()) return settings.status();
   // Before the directory is made: a run that cannot fit is refused with its figure.
-  const int local_workers = absl::GetFlag(FLAGS_local_workers);
-  const int threads = !absl::GetFlag(FLAGS_workers).empty()         ? 1
-                      : local_workers > 0 && local_workers <= 1024 ? local_workers
-                                                                   : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads = evaluation.distributed ? 1 : evaluation.local_threads;
   if (absl::Status s = coordinator::CheckRunMemory(*settings, threads,
                                                    absl::GetFlag(FLAGS_population) ? "--population" : "population");
       !s.ok()) {
@@ -137,66 +122,6 @@ absl::StatusOr<coordinator::PreparedRun> PrepareRun() {
   return coordinator::PrepareNewRun(
       out, *settings,
       {.overwrite = absl::GetFlag(FLAGS_overwrite), .store = {.record_episodes = absl::GetFlag(FLAGS_record_episodes)}});
-}
-
-// The run's evaluator: threads of this process (embedded), or worker
-// processes found through --workers and registration.
-struct Evaluation {
-  std::unique_ptr<neuroaction::problem::LocalEvaluator> local;
-  std::unique_ptr<coordinator::RemoteEvaluator> remote;
-  std::unique_ptr<coordinator::WorkerDiscovery> discovery;  // feeds *remote; destroyed first
-  std::string description;                                   // for the log
-  neuroaction::problem::Evaluator& evaluator() const {
-    return remote ? static_cast<neuroaction::problem::Evaluator&>(*remote) : *local;
-  }
-};
-
-absl::StatusOr<Evaluation> MakeEvaluation(const neuroaction::problem::ProblemSpec& problem,
-                                          const neuroaction::service::TransportSecurity& security) {
-  Evaluation evaluation;
-  const std::string workers_flag = absl::GetFlag(FLAGS_workers);
-  if (workers_flag.empty()) {
-    int threads = absl::GetFlag(FLAGS_local_workers);
-    if (threads < 0 || threads > 1024) {
-      return absl::InvalidArgumentError(absl::StrCat("--local-workers = ", threads, ": expected 0..1024"));
-    }
-    if (threads == 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    absl::StatusOr<std::unique_ptr<neuroaction::problem::LocalEvaluator>> local =
-        neuroaction::problem::LocalEvaluator::Create(problem, threads);
-    if (!local.ok()) return local.status();
-    evaluation.local = *std::move(local);
-    evaluation.description = absl::StrCat("local evaluation on ", threads, " threads");
-    return evaluation;
-  }
-  if (absl::GetFlag(FLAGS_local_workers) != 0) {
-    return absl::InvalidArgumentError(
-        "--local-workers and --workers exclude each other: evaluation runs either in this process or on workers");
-  }
-  coordinator::WorkerSources sources;
-  if (workers_flag == "registered") {
-    if (absl::GetFlag(FLAGS_listen).empty()) {
-      return absl::InvalidArgumentError("--workers registered needs --listen HOST:PORT (where workers register)");
-    }
-  } else {
-    absl::StatusOr<coordinator::WorkerSources> parsed = coordinator::ParseWorkerSources(workers_flag);
-    if (!parsed.ok()) return parsed.status();
-    sources = *std::move(parsed);
-  }
-  const double dns_refresh = absl::GetFlag(FLAGS_dns_refresh);
-  if (!(dns_refresh > 0)) {
-    return absl::InvalidArgumentError(absl::StrCat("--dns-refresh = ", dns_refresh, ": expected seconds > 0"));
-  }
-  coordinator::RemoteEvaluatorOptions options;
-  options.worker_timeout_seconds = absl::GetFlag(FLAGS_worker_timeout);
-  options.batch_timeout_seconds = absl::GetFlag(FLAGS_batch_timeout);
-  options.security = security;
-  absl::StatusOr<std::unique_ptr<coordinator::RemoteEvaluator>> remote =
-      coordinator::RemoteEvaluator::Create(problem, options);
-  if (!remote.ok()) return remote.status();
-  evaluation.remote = *std::move(remote);
-  evaluation.discovery = std::make_unique<coordinator::WorkerDiscovery>(sources, *evaluation.remote, dns_refresh);
-  evaluation.description = absl::StrCat("evaluation on workers (", workers_flag, ")");
-  return evaluation;
 }
 
 int Run(const sigset_t& stop_signals) {
@@ -208,16 +133,20 @@ int Run(const sigset_t& stop_signals) {
   absl::StatusOr<neuroaction::service::ServerSecurity> server_security = neuroaction::service::ServerSecurity();
   if (!listen.empty()) server_security = security->ForServer(listen);
   if (!server_security.ok()) return Fail(server_security.status());
+  absl::StatusOr<coordinator::EvaluationChoice> choice =
+      coordinator::EvaluationChoiceFromFlags(*security, /*listen=*/!listen.empty());
+  if (!choice.ok()) return Fail(choice.status());
   // Before any evaluation: a run directory that cannot be made, written or
   // locked, or that holds another run, stops the run here.
-  absl::StatusOr<coordinator::PreparedRun> run = PrepareRun();
+  absl::StatusOr<coordinator::PreparedRun> run = PrepareRun(*choice);
   if (!run.ok()) return Fail(run.status());
   const coordinator::ExperimentSettings& settings = run->settings;
-  absl::StatusOr<Evaluation> evaluation = MakeEvaluation(settings.problem, *security);
-  if (!evaluation.ok()) return Fail(evaluation.status());
-  coordinator::RemoteEvaluator* remote = evaluation->remote.get();
-  coordinator::InterruptibleEvaluator evaluator(evaluation->evaluator());
-  spdlog::info("{}, run directory {}", evaluation->description, run->directory);
+  absl::StatusOr<std::unique_ptr<coordinator::RunEvaluator>> chosen =
+      coordinator::RunEvaluator::Create(*choice, settings.problem);
+  if (!chosen.ok()) return Fail(chosen.status());
+  coordinator::RemoteEvaluator* remote = (*chosen)->remote();
+  coordinator::InterruptibleEvaluator evaluator(**chosen);
+  spdlog::info("{}, run directory {}", (*chosen)->description(), run->directory);
 
   // The store commits each generation before the board sees it.
   const std::string run_id = std::filesystem::path(run->directory).lexically_normal().filename().string();

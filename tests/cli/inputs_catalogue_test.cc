@@ -322,6 +322,30 @@ TEST_F(InputsCatalogue, CoordinatorAlgorithmFlagIsNamedAsTheFlag) {
   ExpectExperimentRefused("{}", "--algorithm=\"nsga9\": expected one of nsga2, nsga3, moead, moeadd, hype", "--algorithm nsga9");
 }
 
+// The evaluation flags are checked before the run directory is made.
+TEST_F(InputsCatalogue, CoordinatorWorkersWithAnEmptyEntryIsRefusedBeforeTheRunDirectory) {
+  ExpectRefused(Run("neuroaction-coordinator", "--out run --workers 127.0.0.1:50051,,w:1"), "neuroaction-coordinator",
+                "--workers '127.0.0.1:50051,,w:1' has an empty entry: expected HOST:PORT,HOST:PORT,... or "
+                "dns:///NAME:PORT");
+}
+
+TEST_F(InputsCatalogue, CoordinatorRegisteredWorkersNeedListen) {
+  ExpectRefused(Run("neuroaction-coordinator", "--out run --workers registered"), "neuroaction-coordinator",
+                "--workers registered needs --listen HOST:PORT (where workers register)");
+}
+
+TEST_F(InputsCatalogue, CoordinatorBatchTimeoutMustBePositive) {
+  ExpectRefused(Run("neuroaction-coordinator", "--out run --workers 127.0.0.1:50051 --batch-timeout 0"),
+                "neuroaction-coordinator", "--batch-timeout = 0: expected seconds > 0");
+}
+
+TEST_F(InputsCatalogue, ExperimentLocalWorkersAndWorkersExcludeEachOther) {
+  ExpectRefused(Run("neuroaction", "experiment --suite smoke --out suite --local-workers 2 --workers 127.0.0.1:50051"),
+                "neuroaction experiment",
+                "--local-workers and --workers exclude each other: evaluation runs either in this process or on "
+                "workers");
+}
+
 TEST_F(InputsCatalogue, ConfigPopulationIsNamedAsTheConfigField) {
   ExpectExperimentRefused(R"({"population": 1})", "config field population = 1: expected an integer in [2, 100000]");
 }

@@ -34,7 +34,7 @@ endif()
 neuroaction_test(coordinator_distributed_test SOURCES distributed_test.cc
   LIBS nlohmann_json::nlohmann_json SQLite::SQLite3)
 neuroaction_test(coordinator_netns_test SOURCES netns_test.cc LIBS nlohmann_json::nlohmann_json SQLite::SQLite3)
-foreach(binary neuroaction-coordinator neuroaction-worker neuroaction-status)
+foreach(binary neuroaction neuroaction-coordinator neuroaction-worker neuroaction-status)
   if(TARGET ${binary})
     add_dependencies(coordinator_distributed_test ${binary})
     add_dependencies(coordinator_netns_test ${binary})

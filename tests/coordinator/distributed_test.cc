@@ -136,6 +136,38 @@ TEST_F(DistributedTest, EmbeddedOneWorkerAndThreeWorkersGiveTheSameRunDirectory)
   }
 }
 
+// `neuroaction experiment` takes the coordinator's worker flags: a suite run
+// on workers (its MOEA runs and the baseline's scoring) writes exactly the
+// files of the suite run on local threads.
+TEST_F(DistributedTest, ASuiteOnWorkersWritesTheEmbeddedSuitesFiles) {
+  const std::string suite = Write("suite.json", R"({"name": "tiny", "seed": 11, "runs": 2, "algorithms": ["nsga2"],
+    "experiment": {"population": 6, "evaluations": 18, "test_seeds": 3},
+    "baseline": {"weight_vectors": 3, "batch_episodes": 2}})");
+  const CommandResult embedded =
+      RunBinary("neuroaction", "experiment --suite " + suite + " --out " + Path("embedded") + " --local-workers 2");
+  ASSERT_EQ(embedded.exit_code, 0) << embedded.err;
+
+  StartWorker(1, 1);
+  StartWorker(2, 1);
+  const CommandResult distributed = RunBinary(
+      "neuroaction", "experiment --suite " + suite + " --out " + Path("distributed") + " --workers " + Address(1) + "," +
+                         Address(2));
+  ASSERT_EQ(distributed.exit_code, 0) << distributed.err;
+  EXPECT_NE(distributed.err.find("evaluation on workers (" + Address(1) + "," + Address(2) + ")"), std::string::npos)
+      << distributed.err;
+  for (const char* run : {"runs/nsga2/seed-0", "runs/nsga2/seed-1", "baseline/morl-pg/seed-0", "baseline/morl-pg/seed-1"}) {
+    SCOPED_TRACE(run);
+    neuroaction::testing::ExpectSameRunDirectory(Path("distributed") + "/" + run, Path("embedded") + "/" + run);
+  }
+  EXPECT_GE(neuroaction::testing::WorkersInRunStore(Path("distributed") + "/runs/nsga2/seed-0"), 1);
+
+  // A bad worker list is refused before anything is written.
+  const CommandResult bad =
+      RunBinary("neuroaction", "experiment --suite " + suite + " --out " + Path("bad") + " --workers ,");
+  EXPECT_EQ(bad.exit_code, 2) << bad.err;
+  EXPECT_FALSE(fs::exists(Path("bad")));
+}
+
 TEST_F(DistributedTest, AWorkerKilledAndAnotherFrozenMidGenerationChangeNothing) {
   RunEmbedded(kLongerRun, "embedded");
   StartWorker(1, 1);

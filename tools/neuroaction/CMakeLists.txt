@@ -16,6 +16,7 @@ add_executable(neuroaction
 neuroaction_strict(neuroaction)
 target_include_directories(neuroaction PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(neuroaction PRIVATE
-  neuroaction_report neuroaction_coordinator neuroaction_problem_local neuroaction_problem neuroaction_policy neuroaction_scenario neuroaction_render neuroaction_moea neuroaction_metrics neuroaction_io
+  neuroaction_report neuroaction_coordinator neuroaction_coordinator_remote neuroaction_evaluation_flags
+  neuroaction_security_flags neuroaction_problem_local neuroaction_problem neuroaction_policy neuroaction_scenario neuroaction_render neuroaction_moea neuroaction_metrics neuroaction_io
   neuroaction_cli absl::flags absl::strings absl::status absl::statusor spdlog::spdlog
   nlohmann_json::nlohmann_json Threads::Threads)

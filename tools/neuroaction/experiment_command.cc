@@ -1,6 +1,7 @@
 // `neuroaction experiment --suite paper|smoke|large|FILE.json --out DIR
-// [--local-workers N]`: runs a suite of experiments (coordinator/
-// experiment_suite.h) on this machine's threads. One progress line per
+// [--local-workers N | --workers ...]`: runs a suite of experiments
+// (coordinator/experiment_suite.h) on this machine's threads or on
+// neuroaction-worker processes (coordinator/evaluation_flags.h). One progress line per
 // finished run on stderr; the per-generation lines of the runs are kept at
 // spdlog's debug level. Exit codes: 0 done, 2 bad suite or an output
 // directory holding another study, 1 a failure during a run.
@@ -14,8 +15,10 @@
 #include "absl/flags/flag.h"
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
-#include "common/problem/local/local_evaluator.h"
+#include "common/service/security_flags.h"
+#include "coordinator/evaluation_flags.h"
 #include "coordinator/experiment_suite.h"
+#include "coordinator/run_evaluator.h"
 #include "coordinator/suite_config.h"
 #include "spdlog/fmt/fmt.h"
 #include "spdlog/sinks/stdout_color_sinks.h"
@@ -26,7 +29,10 @@
 namespace neuroaction::cli {
 namespace {
 
-constexpr char kUsage[] = "usage: neuroaction experiment --suite paper|smoke|large|FILE.json --out DIR [--local-workers N]";
+constexpr char kUsage[] =
+    "usage: neuroaction experiment --suite paper|smoke|large|FILE.json --out DIR\n"
+    "                              [--local-workers N | --workers ADDR,...|dns:///NAME:PORT [--worker-timeout S]\n"
+    "                              [--batch-timeout S] [--dns-refresh S] [--tls-ca FILE ...] [--token-file FILE]]";
 
 int Fail(const absl::Status& status) {
   std::fprintf(stderr, "neuroaction experiment: %s\n", std::string(status.message()).c_str());
@@ -56,11 +62,17 @@ int RunExperimentCommand(const std::vector<std::string>& args) {
     std::fprintf(stderr, "neuroaction experiment: --suite and --out are required\n%s\n", kUsage);
     return 2;
   }
-  int workers = absl::GetFlag(FLAGS_local_workers);
-  if (workers < 0 || workers > 1024) {
-    return Fail(absl::InvalidArgumentError(absl::StrCat("--local-workers = ", workers, ": expected 0..1024")));
-  }
-  if (workers == 0) workers = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  // Where the runs are evaluated: as for neuroaction-coordinator (threads of
+  // this process, or --workers with the security flags); no --listen here,
+  // so no registration.
+  absl::StatusOr<service::TransportSecurity> security = service::LoadTransportSecurityFlags();
+  if (!security.ok()) return Fail(security.status());
+  absl::StatusOr<coordinator::EvaluationChoice> choice =
+      coordinator::EvaluationChoiceFromFlags(*security, /*listen=*/false);
+  if (!choice.ok()) return Fail(choice.status());
+  // MORL-PG trains in this process in any case.
+  const int threads = choice->distributed ? static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))
+                                          : choice->local_threads;
 
   absl::StatusOr<coordinator::Suite> suite = coordinator::LoadSuite(suite_name);
   if (!suite.ok()) return Fail(suite.status());
@@ -75,15 +87,17 @@ int RunExperimentCommand(const std::vector<std::string>& args) {
   progress_log->set_level(spdlog::level::info);
 
   const int per_round = static_cast<int>(suite->algorithms.size()) + (suite->baseline ? 1 : 0);
-  progress_log->info("suite {}: {} algorithms{} x {} runs = {} runs, seeds {}..{}, {} threads, output {}", suite->name,
-                     suite->algorithms.size(), suite->baseline ? " + morl-pg" : "", suite->runs,
+  const std::string evaluation = choice->distributed ? absl::StrCat("workers (", choice->workers_flag, ")")
+                                                     : absl::StrCat(threads, " threads");
+  progress_log->info("suite {}: {} algorithms{} x {} runs = {} runs, seeds {}..{}, evaluation on {}, output {}",
+                     suite->name, suite->algorithms.size(), suite->baseline ? " + morl-pg" : "", suite->runs,
                      per_round * suite->runs, coordinator::SuiteRunSeed(*suite, 0),
-                     coordinator::SuiteRunSeed(*suite, suite->runs - 1), workers, out);
+                     coordinator::SuiteRunSeed(*suite, suite->runs - 1), evaluation, out);
   coordinator::SuiteOptions options;
-  options.training_threads = workers;
-  options.make_evaluator = [workers](const problem::ProblemSpec& spec)
+  options.training_threads = threads;
+  options.make_evaluator = [&choice](const problem::ProblemSpec& spec)
       -> absl::StatusOr<std::unique_ptr<problem::Evaluator>> {
-    absl::StatusOr<std::unique_ptr<problem::LocalEvaluator>> evaluator = problem::LocalEvaluator::Create(spec, workers);
+    absl::StatusOr<std::unique_ptr<coordinator::RunEvaluator>> evaluator = coordinator::RunEvaluator::Create(*choice, spec);
     if (!evaluator.ok()) return evaluator.status();
     return std::unique_ptr<problem::Evaluator>(*std::move(evaluator));
   };

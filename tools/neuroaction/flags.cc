@@ -26,8 +26,6 @@ ABSL_FLAG(int, generations, 250, "Number of generations (moea solve).");
 ABSL_FLAG(std::string, ref, "", "Reference point r1,r2,... (hv).");
 
 ABSL_FLAG(std::string, suite, "", "Suite: paper, smoke, large or a suite file (experiment).");
-ABSL_FLAG(int, local_workers, 0,
-          "Evaluation threads in this process; 0 = one per hardware thread (experiment).");
 
 ABSL_FLAG(std::string, a, "", "File with sample A, one number a line (stats).");
 ABSL_FLAG(std::string, b, "", "File with sample B, one number a line (stats).");

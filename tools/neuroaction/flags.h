@@ -35,7 +35,8 @@ ABSL_DECLARE_FLAG(std::string, ref);
 
 // experiment
 ABSL_DECLARE_FLAG(std::string, suite);
-ABSL_DECLARE_FLAG(int, local_workers);
+// and the evaluation flags of coordinator/evaluation_flags.h (--local-workers,
+// --workers, ...) with the security flags of common/service/security_flags.h.
 
 // select
 ABSL_DECLARE_FLAG(bool, knee);
