@@ -5,7 +5,9 @@ set(NEUROACTION_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
 # neuroaction_test(name SOURCES ... LIBS ...): one GoogleTest binary, tests discovered for ctest.
 function(neuroaction_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  # RESOURCE_LOCK: tests that share a machine-wide resource (podman's image
+  # store) and so must not run at the same time under ctest -j.
+  cmake_parse_arguments(T "" "RESOURCE_LOCK" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   neuroaction_strict(${name})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
@@ -13,12 +15,14 @@ function(neuroaction_test name)
   target_compile_definitions(${name} PRIVATE
     NEUROACTION_TEST_DATA_DIR="${NEUROACTION_TEST_DATA_DIR}"
     NEUROACTION_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
-  if(NEUROACTION_SANITIZE)
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600
-      ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_FUNCTION_LIST_DIR}/lsan.supp")
-  else()
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  set(properties TIMEOUT 600)
+  if(T_RESOURCE_LOCK)
+    list(APPEND properties RESOURCE_LOCK ${T_RESOURCE_LOCK})
   endif()
+  if(NEUROACTION_SANITIZE)
+    list(APPEND properties ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_FUNCTION_LIST_DIR}/lsan.supp")
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${properties})
 endfunction()
 
 add_subdirectory(baseline)
