@@ -27,6 +27,14 @@ TEST_F(StatusCli, HelpListsTheFlagsWithDefaultsAndExitsZero) {
   EXPECT_EQ(help.out.find("--flagfile"), std::string::npos) << "absl's own flags are not ours:\n" << help.out;
 }
 
+// What a script reads must have been written: output that cannot be (a full
+// disk, here /dev/full) is exit 1 with the reason, never 0.
+TEST_F(StatusCli, OutputThatCannotBeWrittenIsAFailure) {
+  const CommandResult help = Status("--help > /dev/full");
+  EXPECT_EQ(help.exit_code, 1);
+  EXPECT_EQ(help.err, "neuroaction-status: cannot write standard output: No space left on device\n");
+}
+
 TEST_F(StatusCli, BadUsageExitsTwoNamingTheFlag) {
   const struct {
     std::string arguments;

@@ -46,6 +46,14 @@ TEST_F(HealthCheckTest, AServingServerAnswersServing) {
   EXPECT_EQ(result.out, "SERVING\n");
 }
 
+// A probe's answer that cannot be written (a full disk, here /dev/full) is
+// not a pass.
+TEST_F(HealthCheckTest, AnAnswerThatCannotBeWrittenIsAFailure) {
+  const CommandResult result = Health(Address() + " > /dev/full");
+  EXPECT_EQ(result.exit_code, 1);
+  EXPECT_EQ(result.err, "neuroaction-health: cannot write standard output: No space left on device\n");
+}
+
 TEST_F(HealthCheckTest, ANotServingServerFailsTheCheck) {
   server_->GetHealthCheckService()->SetServingStatus(false);
   const CommandResult result = Health(Address());

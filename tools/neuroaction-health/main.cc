@@ -28,7 +28,7 @@ constexpr char kUsage[] =
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int Run(int argc, char** argv) {
   const neuroaction::cli::CommandLine command_line = neuroaction::cli::ParseCommandLine(argc, argv, kUsage);
   if (command_line.exit_code) return *command_line.exit_code;
   if (command_line.positional.size() != 2) {
@@ -57,3 +57,7 @@ int main(int argc, char** argv) {
   std::printf("%s\n", std::string(neuroaction::health::ServingStatusName(*status)).c_str());
   return *status == neuroaction::health::ServingStatus::kServing ? 0 : 1;
 }
+
+// What was printed must have reached stdout (a full disk behind `> FILE`, a
+// closed pipe): otherwise a message and a non-zero exit, never 0.
+int main(int argc, char** argv) { return neuroaction::cli::FlushedExitCode("neuroaction-health", Run(argc, argv)); }

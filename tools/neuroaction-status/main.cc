@@ -37,7 +37,7 @@ int Usage(const std::string& message) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int Run(int argc, char** argv) {
   const neuroaction::cli::CommandLine command_line = neuroaction::cli::ParseCommandLine(argc, argv, kUsage);
   if (command_line.exit_code) return *command_line.exit_code;
   if (command_line.positional.size() > 1) {
@@ -75,8 +75,13 @@ int main(int argc, char** argv) {
       if (!first) std::printf("\n");
       std::printf("%s", neuroaction::status::StatusTable(status).c_str());
     }
-    std::fflush(stdout);
+    // A watcher whose output can no longer be written stops (main says why).
+    if (std::fflush(stdout) != 0 || std::ferror(stdout)) return 1;
     if (watch <= 0 || status.state() == "finished" || status.state() == "failed") return 0;
     std::this_thread::sleep_for(std::chrono::duration<double>(watch));
   }
 }
+
+// What was printed must have reached stdout (a full disk behind `> FILE`, a
+// closed pipe): otherwise a message and a non-zero exit, never 0.
+int main(int argc, char** argv) { return neuroaction::cli::FlushedExitCode("neuroaction-status", Run(argc, argv)); }
