@@ -7,6 +7,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
+#include "common/io/file.h"
 #include "coordinator/experiment_output.h"
 #include "spdlog/spdlog.h"
 
@@ -66,12 +67,29 @@ absl::Status RemoveRunFiles(const std::string& directory, const std::vector<std:
   return absl::OkStatus();
 }
 
+// Removes the temporaries of writes a killed process left in `directory`
+// and its policies/ (io::IsWriteFileTemporary); the directory is locked, so
+// no live writer owns them. Failing to remove one only leaves it behind.
+void RemoveStaleTemporaries(const std::string& directory) {
+  int removed = 0;
+  for (const fs::path& folder : {fs::path(directory), fs::path(directory) / "policies"}) {
+    std::error_code error;
+    for (fs::directory_iterator it(folder, error), end; !error && it != end; it.increment(error)) {
+      if (!io::IsWriteFileTemporary(it->path().filename().string())) continue;
+      std::error_code ignored;
+      if (fs::remove(it->path(), ignored)) ++removed;
+    }
+  }
+  if (removed > 0) spdlog::info("removed {} temporary files of interrupted writes from {}", removed, directory);
+}
+
 }  // namespace
 
 absl::StatusOr<PreparedRun> PrepareNewRun(const std::string& directory, const ExperimentSettings& settings,
                                           const NewRunOptions& options) {
   absl::StatusOr<RunDirectoryLock> lock = CreateAndLock(directory);
   if (!lock.ok()) return lock.status();
+  RemoveStaleTemporaries(directory);
   absl::StatusOr<std::vector<std::string>> present = RunFilesIn(directory);
   if (!present.ok()) return present.status();
   if (!present->empty()) {
@@ -93,6 +111,7 @@ absl::StatusOr<PreparedRun> PrepareResumedRun(const std::string& directory) {
   }
   absl::StatusOr<RunDirectoryLock> lock = RunDirectoryLock::Acquire(directory);
   if (!lock.ok()) return lock.status();
+  RemoveStaleTemporaries(directory);
   absl::StatusOr<std::unique_ptr<SqliteRunStore>> store = SqliteRunStore::Open(StorePath(directory));
   if (!store.ok()) {
     if (absl::IsNotFound(store.status())) {

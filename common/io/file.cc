@@ -12,6 +12,7 @@
 
 #include "absl/status/status.h"
 #include "absl/strings/match.h"
+#include "absl/strings/ascii.h"
 #include "absl/strings/str_cat.h"
 
 namespace neuroaction::io {
@@ -152,6 +153,18 @@ absl::StatusOr<std::string> ReadFile(absl::string_view path_view, const ReadLimi
   absl::StatusOr<std::string> contents = ReadRegularFile(path, limits.max_file_bytes);
   if (!contents.ok() || !absl::EndsWith(path, ".gz")) return contents;
   return InflateGzip(*contents, path, limits.max_decompressed_bytes);
+}
+
+bool IsWriteFileTemporary(absl::string_view file_name) {
+  const size_t mark = file_name.rfind(".tmp-");
+  if (mark == absl::string_view::npos || mark == 0) return false;
+  const absl::string_view ids = file_name.substr(mark + 5);  // PID-TID
+  const size_t dash = ids.find('-');
+  if (dash == absl::string_view::npos || dash == 0 || dash + 1 == ids.size()) return false;
+  for (size_t i = 0; i < ids.size(); ++i) {
+    if (i != dash && !absl::ascii_isdigit(static_cast<unsigned char>(ids[i]))) return false;
+  }
+  return true;
 }
 
 absl::Status WriteFile(absl::string_view path_view, absl::string_view contents) {

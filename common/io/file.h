@@ -32,6 +32,11 @@ absl::StatusOr<std::string> ReadFile(absl::string_view path, const ReadLimits& l
 // Errors name `source` (the file the bytes came from).
 absl::StatusOr<std::string> InflateGzip(absl::string_view compressed, absl::string_view source, uint64_t limit);
 
+// Whether `file_name` (a name, no folder) is one of WriteFile's temporaries,
+// NAME.tmp-PID-TID: left behind only by a process killed in the middle of a
+// write, never at a name a reader looks for.
+bool IsWriteFileTemporary(absl::string_view file_name);
+
 // Every file NeuroAction writes goes through WriteFile, but for two that
 // must stay the inode they are: the run store, run.sqlite (SQLite journals
 // and syncs its own writes), and run.lock (the flock'ed holder note). The

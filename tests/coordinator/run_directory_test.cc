@@ -54,6 +54,10 @@ TEST_F(RunDirectoryTest, ADirectoryHoldingARunIsRefusedUnlessOverwriteStartsAfre
   EXPECT_EQ(again.err.find("generation 1/"), std::string::npos) << "refused only after evaluating:\n" << again.err;
   EXPECT_EQ(UntimedSummary(out)["config"]["seed"], 1) << "the refused run changed the directory";
 
+  // Temporaries of a writer killed mid-write (io::WriteFile's names) go when
+  // the run starts over.
+  Write("out/front.csv.tmp-4242-4243", "half a fr");
+  Write("out/policies/0.safetensors.tmp-4242-4243", "half a pol");
   // --overwrite: the seed-2 run, exactly as in a fresh directory; the
   // user's file stays.
   const CommandResult overwritten = Coordinator("--config " + config + " --seed 2 --out " + out + " --overwrite");
@@ -66,6 +70,8 @@ TEST_F(RunDirectoryTest, ADirectoryHoldingARunIsRefusedUnlessOverwriteStartsAfre
   }
   EXPECT_EQ(ReadText(fs::path(out) / "notes.txt"), "the user's own file");
   EXPECT_FALSE(fs::exists(fs::path(out) / "run.lock")) << "the lock file outlived the run";
+  EXPECT_FALSE(fs::exists(fs::path(out) / "front.csv.tmp-4242-4243"));
+  EXPECT_FALSE(fs::exists(fs::path(out) / "policies" / "0.safetensors.tmp-4242-4243"));
 
   const CommandResult both = Coordinator("--resume " + out + " --overwrite");
   EXPECT_EQ(both.exit_code, 2);

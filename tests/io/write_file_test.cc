@@ -64,6 +64,17 @@ TEST_F(WriteFileTest, ReplacesAFileWholeAndLeavesNoTemporary) {
   EXPECT_EQ(Names(dir_), std::set<std::string>{"front.csv"});
 }
 
+// The run directory removes what a killed writer left by this test; it must
+// never match a file of its own or a user's.
+TEST(IsWriteFileTemporary, MatchesOnlyWriteFilesTemporaries) {
+  EXPECT_TRUE(IsWriteFileTemporary("front.csv.tmp-4242-4243"));
+  EXPECT_TRUE(IsWriteFileTemporary("0.safetensors.tmp-1-2"));
+  for (const char* name : {"front.csv", "front.csv.tmp", "front.csv.tmp-", "front.csv.tmp-12", "front.csv.tmp-12-",
+                           "front.csv.tmp--3", "front.csv.tmp-1a-2", ".tmp-1-2", "notes.tmp-old", "run.sqlite-wal"}) {
+    EXPECT_FALSE(IsWriteFileTemporary(name)) << name;
+  }
+}
+
 TEST_F(WriteFileTest, AMissingDirectoryIsAnErrorNamingTheFile) {
   const std::string path = (dir_ / "missing" / "front.csv").string();
   const absl::Status status = WriteFile(path, "x");
