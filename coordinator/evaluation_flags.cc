@@ -28,12 +28,10 @@ absl::StatusOr<EvaluationChoice> EvaluationChoiceFromFlags(const service::Transp
   if (local_workers < 0 || local_workers > 1024) {
     return absl::InvalidArgumentError(absl::StrCat("--local-workers = ", local_workers, ": expected 0..1024"));
   }
+  choice.local_threads =
+      local_workers > 0 ? local_workers : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   choice.workers_flag = absl::GetFlag(FLAGS_workers);
-  if (choice.workers_flag.empty()) {
-    choice.local_threads =
-        local_workers > 0 ? local_workers : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    return choice;
-  }
+  if (choice.workers_flag.empty()) return choice;
   if (local_workers != 0) {
     return absl::InvalidArgumentError(
         "--local-workers and --workers exclude each other: evaluation runs either in this process or on workers");

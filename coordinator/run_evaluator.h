@@ -18,8 +18,9 @@
 namespace neuroaction::coordinator {
 
 struct EvaluationChoice {
-  // Embedded: evaluation threads of this process (>= 1). Used when
-  // `distributed` is false.
+  // Threads of this process (>= 1): --local-workers, or one per hardware
+  // thread. Embedded, they evaluate; either way they do the process's own
+  // work (MORL-PG's training in a suite).
   int local_threads = 1;
   bool distributed = false;
   // Distributed: where workers are found (empty with registration only),

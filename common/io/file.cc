@@ -155,10 +155,13 @@ absl::StatusOr<std::string> ReadFile(absl::string_view path_view, const ReadLimi
   return InflateGzip(*contents, path, limits.max_decompressed_bytes);
 }
 
+// WriteFile's temporaries are PATH + this + "PID-TID".
+constexpr absl::string_view kTemporaryInfix = ".tmp-";
+
 bool IsWriteFileTemporary(absl::string_view file_name) {
-  const size_t mark = file_name.rfind(".tmp-");
+  const size_t mark = file_name.rfind(kTemporaryInfix);
   if (mark == absl::string_view::npos || mark == 0) return false;
-  const absl::string_view ids = file_name.substr(mark + 5);  // PID-TID
+  const absl::string_view ids = file_name.substr(mark + kTemporaryInfix.size());  // PID-TID
   const size_t dash = ids.find('-');
   if (dash == absl::string_view::npos || dash == 0 || dash + 1 == ids.size()) return false;
   for (size_t i = 0; i < ids.size(); ++i) {
@@ -171,7 +174,7 @@ absl::Status WriteFile(absl::string_view path_view, absl::string_view contents) 
   const std::string path(path_view);
   // Unique to this thread of this process, so concurrent writers of one
   // path never share a temporary; a crashed writer's leftover is reused.
-  const std::string temporary = absl::StrCat(path, ".tmp-", ::getpid(), "-", ::gettid());
+  const std::string temporary = absl::StrCat(path, kTemporaryInfix, ::getpid(), "-", ::gettid());
   const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
   if (fd < 0) return WriteError(path, errno, absl::StatusCode::kPermissionDenied);
   const auto abandon = [&](int error, absl::StatusCode code) {

@@ -5,11 +5,9 @@
 // finished run on stderr; the per-generation lines of the runs are kept at
 // spdlog's debug level. Exit codes: 0 done, 2 bad suite or an output
 // directory holding another study, 1 a failure during a run.
-#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "absl/flags/flag.h"
@@ -71,8 +69,7 @@ int RunExperimentCommand(const std::vector<std::string>& args) {
       coordinator::EvaluationChoiceFromFlags(*security, /*listen=*/false);
   if (!choice.ok()) return Fail(choice.status());
   // MORL-PG trains in this process in any case.
-  const int threads = choice->distributed ? static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))
-                                          : choice->local_threads;
+  const int threads = choice->local_threads;
 
   absl::StatusOr<coordinator::Suite> suite = coordinator::LoadSuite(suite_name);
   if (!suite.ok()) return Fail(suite.status());
