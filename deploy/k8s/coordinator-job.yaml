@@ -30,16 +30,20 @@ spec:
           env:
             - name: RUN_NAME
               value: "nsga2-seed0"
+            # How the coordinator's channels are secured: plaintext on the
+            # cluster network here; the tls/ overlay sets the TLS flags.
+            - name: NEUROACTION_SECURITY
+              value: "--insecure"
           command: ["/bin/sh", "-c"]
           args:
             - |
               out="/runs/${RUN_NAME}"
               workers="dns:///neuroaction-worker:50051"
               if [ -f "$out/run.sqlite" ] && [ ! -f "$out/summary.json" ]; then
-                exec neuroaction-coordinator --resume "$out" --workers "$workers" --listen 0.0.0.0:50050 --insecure
+                exec neuroaction-coordinator --resume "$out" --workers "$workers" --listen 0.0.0.0:50050 $NEUROACTION_SECURITY
               fi
               exec neuroaction-coordinator --config /etc/neuroaction/experiment.json --out "$out" \
-                --workers "$workers" --listen 0.0.0.0:50050 --insecure
+                --workers "$workers" --listen 0.0.0.0:50050 $NEUROACTION_SECURITY
           ports:
             - name: grpc
               containerPort: 50050

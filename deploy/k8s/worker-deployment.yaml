@@ -30,8 +30,9 @@ spec:
           image: neuroaction
           command: ["neuroaction-worker"]
           # One evaluation thread per requested CPU. Plaintext inside the
-          # cluster network (--insecure); for TLS see README.md, Securing a
-          # cluster (Kubernetes' native gRPC probes speak plaintext only).
+          # cluster network (--insecure); deploy/k8s-tls is this cluster with
+          # mutual TLS and a token (and exec probes: Kubernetes' native gRPC
+          # probes speak plaintext only).
           args: ["--listen", "0.0.0.0:50051", "--threads", "2", "--insecure"]
           ports:
             - name: grpc

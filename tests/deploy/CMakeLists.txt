@@ -16,6 +16,7 @@ deploy_test(deploy_health_check_test health_check_test.cc)
 target_link_libraries(deploy_health_check_test PRIVATE gRPC::grpc++)
 add_dependencies(deploy_health_check_test neuroaction-health)
 deploy_test(deploy_k8s_test k8s_manifests_test.cc)
+target_link_libraries(deploy_k8s_test PRIVATE absl::strings)
 deploy_test(deploy_local_cluster_test local_cluster_test.cc)
 deploy_test(deploy_slurm_test slurm_test.cc)
 # The podman state (containers.conf, the cached base image tarball) lives in the build tree.
