@@ -6,6 +6,7 @@ add_library(neuroaction_report
   front_selection.cc
   policy_drive.cc
   result_tables.cc
+  budget_comparison.cc
   paper_results.cc
   study_plots.cc
   report_document.cc

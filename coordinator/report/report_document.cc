@@ -52,6 +52,28 @@ Table Table2Cells(const std::vector<Table2Row>& rows) {
   return table;
 }
 
+Table BudgetCells(const BudgetComparison& comparison) {
+  Table table;
+  table.header = {"algorithm", "runs", "evaluations / run", "median HV test", "IQR", "compared runs",
+                  "compared evaluations / run", "compared median HV test", "compared IQR", "ratio", "p", "mark"};
+  for (const BudgetComparisonRow& row : comparison.rows) {
+    table.rows.push_back({row.display, absl::StrCat(row.study.runs), absl::StrFormat("%.0f", row.study.evaluations),
+                          Short(row.study.median_hv_test), Short(row.study.iqr_hv_test),
+                          absl::StrCat(row.compared.runs), absl::StrFormat("%.0f", row.compared.evaluations),
+                          Short(row.compared.median_hv_test), Short(row.compared.iqr_hv_test),
+                          absl::StrFormat("%.3g", row.ratio), absl::StrFormat("%.3g", row.test.p), row.test.mark});
+  }
+  return table;
+}
+
+std::string BudgetCaption(const BudgetComparison& comparison) {
+  return absl::StrCat("Budget comparison: test hypervolume of this study's runs against those of ",
+                      comparison.compared_directory,
+                      " (same problem and test seeds, another budget): median and IQR on each side, ratio of the "
+                      "medians (this study / compared), two-sided Wilcoxon rank-sum p and the mark at 0.05 from this "
+                      "study's side (+ higher, - lower, = no significant difference).");
+}
+
 std::string MarkdownTable(const Table& table) {
   std::string text = absl::StrCat("| ", absl::StrJoin(table.header, " | "), " |\n|");
   for (size_t i = 0; i < table.header.size(); ++i) text += " --- |";
@@ -117,6 +139,10 @@ std::string ReportMarkdown(const ReportContent& content) {
     absl::StrAppend(&text, MarkdownTable(Table2Cells(content.table2)), "\n");
   }
   for (const std::string& note : content.table2_notes) absl::StrAppend(&text, "- ", note, "\n");
+  if (content.budget) {
+    absl::StrAppend(&text, "\n## Budget comparison\n\n", BudgetCaption(*content.budget), "\n\n",
+                    MarkdownTable(BudgetCells(*content.budget)), "\n", content.budget->interpretation, "\n");
+  }
   absl::StrAppend(&text, "\n## Figures\n\n");
   for (const std::vector<Figure>* figures : {&content.figures, &content.policy_figures}) {
     for (const Figure& figure : *figures) {
@@ -124,7 +150,8 @@ std::string ReportMarkdown(const ReportContent& content) {
                       "\n\n");
     }
   }
-  absl::StrAppend(&text, "The tables are also in table1.csv, table2.csv and tables.tex beside this file.\n");
+  absl::StrAppend(&text, "The tables are also in table1.csv, table2.csv", content.budget ? ", budget.csv" : "",
+                  " and tables.tex beside this file.\n");
   return text;
 }
 
@@ -132,6 +159,9 @@ std::string ReportLatex(const ReportContent& content) {
   std::string text = "% NeuroAction study report tables; needs \\usepackage{booktabs}.\n";
   absl::StrAppend(&text, LatexTable(Table1Cells(content.table1), kTable1Caption, "tab:hv"), "\n");
   if (!content.table2.empty()) absl::StrAppend(&text, LatexTable(Table2Cells(content.table2), kTable2Caption, "tab:morl"));
+  if (content.budget) {
+    absl::StrAppend(&text, "\n", LatexTable(BudgetCells(*content.budget), BudgetCaption(*content.budget), "tab:budget"));
+  }
   return text;
 }
 
@@ -149,7 +179,12 @@ absl::StatusOr<std::string> ReportHtml(const ReportContent& content, const std::
   if (!content.table2.empty()) absl::StrAppend(&text, HtmlTable(Table2Cells(content.table2)));
   text += "<ul>\n";
   for (const std::string& note : content.table2_notes) absl::StrAppend(&text, "<li>", Html(note), "</li>\n");
-  text += "</ul>\n<h2>Figures</h2>\n";
+  text += "</ul>\n";
+  if (content.budget) {
+    absl::StrAppend(&text, "<h2>Budget comparison</h2>\n<p>", Html(BudgetCaption(*content.budget)), "</p>\n",
+                    HtmlTable(BudgetCells(*content.budget)), "<p>", Html(content.budget->interpretation), "</p>\n");
+  }
+  text += "<h2>Figures</h2>\n";
   for (const std::vector<Figure>* figures : {&content.figures, &content.policy_figures}) {
     for (const Figure& figure : *figures) {
       absl::StatusOr<std::string> png = io::ReadFile((std::filesystem::path(report_dir) / figure.file).string());

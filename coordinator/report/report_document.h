@@ -4,10 +4,12 @@
 // file), and tables.tex (LaTeX tabular environments, booktabs style).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "absl/status/statusor.h"
+#include "coordinator/report/budget_comparison.h"
 #include "coordinator/report/result_tables.h"
 #include "coordinator/report/study_plots.h"
 
@@ -20,6 +22,7 @@ struct ReportContent {
   std::vector<Table2Row> table2;
   std::vector<std::string> table1_notes;  // CompareTable1WithPaper
   std::vector<std::string> table2_notes;
+  std::optional<BudgetComparison> budget;  // with --compare-with
   std::vector<Figure> figures;         // plots
   std::vector<Figure> policy_figures;  // frame strips of chosen policies
 };

@@ -8,8 +8,6 @@
 #include "common/metrics/sample_statistics.h"
 
 namespace neuroaction::coordinator::report {
-namespace {
-
 std::vector<double> Hypervolumes(const RunGroup& group, ObjectiveSet set) {
   std::vector<double> values;
   for (const StoredRun& run : group.runs) values.push_back(RunHypervolume(run, set));
@@ -26,6 +24,22 @@ absl::Status Describe(const std::vector<double>& values, double& median, double&
   return absl::OkStatus();
 }
 
+absl::Status MarkAgainst(const std::vector<double>& values, const std::vector<double>& reference,
+                         SetStatistics& statistics) {
+  absl::StatusOr<metrics::RankSumTestResult> test = metrics::WilcoxonRankSumTest(values, reference);
+  if (!test.ok()) return test.status();
+  statistics.p = test->p_value;
+  const double centre = static_cast<double>(values.size()) * static_cast<double>(reference.size()) / 2;
+  if (test->p_value >= 0.05) {
+    statistics.mark = "=";
+  } else {
+    statistics.mark = test->statistic > centre ? "+" : "-";
+  }
+  return absl::OkStatus();
+}
+
+namespace {
+
 absl::Status FillMarks(const std::vector<const RunGroup*>& groups, ObjectiveSet set,
                        std::vector<SetStatistics*> statistics) {
   size_t best = 0;
@@ -41,16 +55,7 @@ absl::Status FillMarks(const std::vector<const RunGroup*>& groups, ObjectiveSet 
       statistics[g]->mark = "best";
       continue;
     }
-    const std::vector<double> values = Hypervolumes(*groups[g], set);
-    absl::StatusOr<metrics::RankSumTestResult> test = metrics::WilcoxonRankSumTest(values, best_values);
-    if (!test.ok()) return test.status();
-    statistics[g]->p = test->p_value;
-    const double centre = static_cast<double>(values.size()) * static_cast<double>(best_values.size()) / 2;
-    if (test->p_value >= 0.05) {
-      statistics[g]->mark = "=";
-    } else {
-      statistics[g]->mark = test->statistic > centre ? "+" : "-";
-    }
+    if (absl::Status s = MarkAgainst(Hypervolumes(*groups[g], set), best_values, *statistics[g]); !s.ok()) return s;
   }
   return absl::OkStatus();
 }

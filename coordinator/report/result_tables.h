@@ -46,6 +46,18 @@ struct Table2Row {
   double episodes = 0;
 };
 
+// The runs' hypervolumes on `set`, in run order.
+std::vector<double> Hypervolumes(const RunGroup& group, ObjectiveSet set);
+
+// Median and IQR (R's type 7) of `values`; InvalidArgument when empty.
+absl::Status Describe(const std::vector<double>& values, double& median, double& iqr);
+
+// statistics.p and .mark of `values` against `reference`: the two-sided
+// Wilcoxon rank-sum p and the mark at 0.05 ("=", "-" or "+", as above, with
+// `reference` in the best group's place).
+absl::Status MarkAgainst(const std::vector<double>& values, const std::vector<double>& reference,
+                         SetStatistics& statistics);
+
 absl::StatusOr<std::vector<Table1Row>> ComputeTable1(const Study& study);
 absl::StatusOr<std::vector<Table2Row>> ComputeTable2(const Study& study);
 

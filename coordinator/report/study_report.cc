@@ -1,12 +1,14 @@
 #include "coordinator/report/study_report.h"
 
 #include <filesystem>
+#include <optional>
 #include <system_error>
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
 #include "common/io/file.h"
+#include "coordinator/report/budget_comparison.h"
 #include "coordinator/report/front_selection.h"
 #include "coordinator/report/paper_results.h"
 #include "coordinator/report/policy_drive.h"
@@ -91,10 +93,21 @@ absl::StatusOr<std::vector<Figure>> RenderChosenPolicies(const Study& study, con
 
 }  // namespace
 
-absl::Status WriteStudyReport(const std::string& directory) {
+absl::Status WriteStudyReport(const std::string& directory, const std::string& compare_with) {
   spdlog::info("report: reading the runs of {}", directory);
   absl::StatusOr<Study> study = LoadStudy(directory);
   if (!study.ok()) return study.status();
+  // The comparison is checked before anything is written: studies of
+  // different problems leave no report behind.
+  std::optional<BudgetComparison> budget;
+  if (!compare_with.empty()) {
+    spdlog::info("report: reading the runs of {} to compare with", compare_with);
+    absl::StatusOr<Study> compared = LoadStudy(compare_with);
+    if (!compared.ok()) return compared.status();
+    absl::StatusOr<BudgetComparison> comparison = CompareBudgets(*study, *compared);
+    if (!comparison.ok()) return comparison.status();
+    budget = *std::move(comparison);
+  }
   int run_count = 0;
   for (const std::vector<RunGroup>* groups : {&study->algorithms, &study->baselines}) {
     for (const RunGroup& group : *groups) run_count += static_cast<int>(group.runs.size());
@@ -128,6 +141,15 @@ absl::Status WriteStudyReport(const std::string& directory) {
   }
   spdlog::info("report: tables of {} algorithm group(s) and {} Table 2 row(s) written", content.table1.size(),
                content.table2.size());
+  if (budget) {
+    if (absl::Status s = io::WriteFile((fs::path(report_dir) / "budget.csv").string(), BudgetComparisonCsv(*budget));
+        !s.ok()) {
+      return s;
+    }
+    spdlog::info("report: budget comparison of {} group(s) with {} written: {}", budget->rows.size(), compare_with,
+                 budget->interpretation);
+    content.budget = budget;
+  }
 
   spdlog::info("report: plotting with gnuplot");
   absl::StatusOr<Figure> history = PlotHypervolumeHistory(*study, report_dir);

@@ -11,6 +11,10 @@
 //                                the most right-lane-loyal policy (chosen on
 //                                test objectives) of the best NSGA-II run
 //                                (largest hv_test), driving its first test seed
+//   budget.csv                   with `compare_with` (another study of the
+//                                same problem at another budget): its test
+//                                HV against this study's, per algorithm
+//                                (budget_comparison.h), also in the documents
 // Progress goes to spdlog (stderr). A missing or incomplete run stops the
 // report with an error naming it.
 #pragma once
@@ -21,6 +25,8 @@
 
 namespace neuroaction::coordinator::report {
 
-absl::Status WriteStudyReport(const std::string& directory);
+// `compare_with`: empty, or the directory of a study to compare budgets with;
+// studies of different problems are refused before anything is written.
+absl::Status WriteStudyReport(const std::string& directory, const std::string& compare_with = "");
 
 }  // namespace neuroaction::coordinator::report

@@ -2,7 +2,7 @@ neuroaction_test(report_selection_test SOURCES front_selection_test.cc LIBS neur
 neuroaction_test(report_tables_test SOURCES result_tables_test.cc LIBS neuroaction_report neuroaction_io)
 # Runs the real binaries as subprocesses (NEUROACTION_BIN_DIR) on a small study.
 neuroaction_test(report_cli_test SOURCES report_cli_test.cc
-  LIBS neuroaction_metrics neuroaction_render neuroaction_io nlohmann_json::nlohmann_json)
+  LIBS neuroaction_report neuroaction_metrics neuroaction_render neuroaction_io nlohmann_json::nlohmann_json)
 if(TARGET neuroaction AND TARGET neuroaction-coordinator)
   add_dependencies(report_cli_test neuroaction neuroaction-coordinator)
 endif()

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <functional>
 #include <set>
 #include <sstream>
 #include <string>
@@ -14,8 +16,11 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
+#include "common/metrics/rank_sum_test.h"
 #include "common/metrics/sample_statistics.h"
+#include "common/problem/problem_spec_hash.h"
 #include "common/render/surface.h"
+#include "coordinator/report/run_directory.h"
 #include "gtest/gtest.h"
 #include "nlohmann/json.hpp"
 #include "tests/support/binary_test.h"
@@ -288,6 +293,112 @@ TEST_F(ReportCliTest, AnIncompleteRunIsNamed) {
             std::string::npos)
       << report.err;
   EXPECT_FALSE(fs::exists(copy / "report" / "table1.csv"));
+}
+
+// A second study of the smoke suite's problem at twice its budget, nsga2
+// only, to compare with the smoke study (`report --compare-with`); made once.
+fs::path LargerStudy() {
+  const fs::path larger = StudyRoot() / "larger";
+  if (fs::exists(larger / "suite.json")) return larger;
+  const fs::path suite = StudyRoot() / "larger.json";
+  std::ofstream(suite) << R"({"name": "smoke-larger", "seed": 0, "runs": 2, "algorithms": ["nsga2"],
+                             "experiment": {"population": 8, "evaluations": 48, "test_seeds": 4}})";
+  const CommandResult made =
+      RunCommand(Tool("experiment --suite " + suite.string() + " --local-workers 2 --out " + larger.string()));
+  EXPECT_EQ(made.exit_code, 0) << made.err;
+  return larger;
+}
+
+nlohmann::json RunSummary(const fs::path& run) { return nlohmann::json::parse(ReadText(run / "summary.json")); }
+
+TEST_F(ReportCliTest, BudgetComparisonHoldsBothBudgetsRecomputedFromTheRuns) {
+  ASSERT_EQ(report_->exit_code, 0) << report_->err;
+  const fs::path larger = LargerStudy();
+  const std::string study = (StudyRoot() / "study").string();
+  const CommandResult report = RunCommand(Tool("report " + larger.string() + " --compare-with " + study));
+  ASSERT_EQ(report.exit_code, 0) << report.err;
+  const auto rows = ReadCsv(larger / "report" / "budget.csv");
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(absl::StrJoin(rows[0], ","),
+            "algorithm,runs,evaluations,median_hv_test,iqr_hv_test,compared_runs,compared_evaluations,"
+            "compared_median_hv_test,compared_iqr_hv_test,ratio_median_hv_test,p_test,mark_test");
+  const auto& row = rows[1];
+  ASSERT_EQ(row.size(), 12u);
+  EXPECT_EQ(row[0], "nsga2");
+  std::vector<double> large_hv, small_hv;
+  for (int k = 0; k < kRuns; ++k) {
+    large_hv.push_back(RunSummary(larger / "runs" / "nsga2" / absl::StrCat("seed-", k))["hv_test"].get<double>());
+    small_hv.push_back(Summary("nsga2", k)["hv_test"].get<double>());
+  }
+  EXPECT_EQ(row[1], absl::StrCat(kRuns));
+  EXPECT_EQ(Number(row[2]), RunSummary(larger / "runs" / "nsga2" / "seed-0")["evaluations"].get<double>());
+  EXPECT_EQ(Number(row[3]), *metrics::Median(large_hv));
+  EXPECT_EQ(Number(row[4]), *metrics::InterquartileRange(large_hv));
+  EXPECT_EQ(row[5], absl::StrCat(kRuns));
+  EXPECT_EQ(Number(row[6]), Summary("nsga2", 0)["evaluations"].get<double>());
+  EXPECT_GT(Number(row[2]), Number(row[6])) << "the larger budget is the study's";
+  EXPECT_EQ(Number(row[7]), *metrics::Median(small_hv));
+  EXPECT_EQ(Number(row[8]), *metrics::InterquartileRange(small_hv));
+  EXPECT_DOUBLE_EQ(Number(row[9]), *metrics::Median(large_hv) / *metrics::Median(small_hv));
+  const metrics::RankSumTestResult test = *metrics::WilcoxonRankSumTest(large_hv, small_hv);
+  EXPECT_EQ(Number(row[10]), test.p_value);
+  if (test.p_value >= 0.05) {
+    EXPECT_EQ(row[11], "=");
+  } else {
+    EXPECT_EQ(row[11], test.statistic > kRuns * kRuns / 2.0 ? "+" : "-");
+  }
+  // The documents carry the table and say which algorithm was not compared.
+  const std::string markdown = ReadText(larger / "report" / "report.md");
+  EXPECT_NE(markdown.find("## Budget comparison"), std::string::npos) << markdown;
+  EXPECT_NE(markdown.find(absl::StrCat("| NSGA-II | 2 | ", row[2], " |")), std::string::npos) << markdown;
+  EXPECT_NE(markdown.find("moead only in " + study), std::string::npos) << markdown;
+  EXPECT_NE(ReadText(larger / "report" / "tables.tex").find("\\label{tab:budget}"), std::string::npos);
+  EXPECT_NE(ReadText(larger / "report" / "report.html").find("<h2>Budget comparison</h2>"), std::string::npos);
+}
+
+// A copy of the larger study whose run seed-0 claims another `key` of its
+// config is refused with `what` (given the changed run), and gets no report.
+void ExpectRefused(const std::string& name, const std::string& key, const nlohmann::json& value,
+                   const std::function<std::string(const fs::path&)>& what) {
+  const std::string study = (StudyRoot() / "study").string();
+  const fs::path copy = StudyRoot() / name;
+  fs::remove_all(copy);
+  fs::copy(LargerStudy(), copy, fs::copy_options::recursive);
+  fs::remove_all(copy / "report");
+  const fs::path run = copy / "runs" / "nsga2" / "seed-0";
+  nlohmann::json summary = RunSummary(run);
+  summary["config"][nlohmann::json::json_pointer(key)] = value;
+  std::ofstream(run / "summary.json") << summary.dump();
+  const CommandResult report = RunCommand(Tool("report " + copy.string() + " --compare-with " + study));
+  EXPECT_EQ(report.exit_code, 2) << report.err;
+  const size_t at = report.err.find("neuroaction report:");
+  ASSERT_NE(at, std::string::npos) << report.err;
+  EXPECT_EQ(report.err.substr(at), absl::StrCat("neuroaction report: cannot compare ", copy.string(), " with ", study,
+                                                ": their problems differ: ", run.string(), " has ", what(run), "\n"));
+  EXPECT_FALSE(fs::exists(copy / "report")) << name;
+}
+
+coordinator::report::RunProblem StoredProblem(const fs::path& run) {
+  return *coordinator::report::LoadRunProblem(*coordinator::report::LoadRun(run.string()));
+}
+
+TEST_F(ReportCliTest, BudgetComparisonRefusesAnotherProblemAndWritesNothing) {
+  ASSERT_EQ(report_->exit_code, 0) << report_->err;
+  const fs::path smoke_run = StudyRoot() / "study" / "runs" / "nsga2" / "seed-0";
+  const std::string smoke_hash = problem::ProblemSpecHash(StoredProblem(smoke_run).spec);
+  ExpectRefused("other-env", "/env_config/vehicles_count", 40, [&](const fs::path& run) {
+    const std::string hash = problem::ProblemSpecHash(StoredProblem(run).spec);
+    EXPECT_NE(hash, smoke_hash);
+    return absl::StrCat("problem ", hash, " but ", smoke_run.string(), " has ", smoke_hash,
+                        " (the env, policy architecture, objective scaling or action mode differ)");
+  });
+  const std::vector<uint64_t> smoke_seeds = StoredProblem(smoke_run).test_seeds;
+  ASSERT_EQ(smoke_seeds.size(), kTestSeeds);
+  ExpectRefused("other-test-seeds", "/test_seeds", 5, [&](const fs::path& run) {
+    const std::vector<uint64_t> seeds = StoredProblem(run).test_seeds;
+    return absl::StrCat(seeds.size(), " test seeds from ", seeds.front(), " but ", smoke_run.string(), " has ",
+                        kTestSeeds, " test seeds from ", smoke_seeds.front());
+  });
 }
 
 }  // namespace

@@ -30,6 +30,10 @@ ABSL_FLAG(std::string, suite, "", "Suite: paper, smoke, large or a suite file (e
 ABSL_FLAG(std::string, a, "", "File with sample A, one number a line (stats).");
 ABSL_FLAG(std::string, b, "", "File with sample B, one number a line (stats).");
 
+ABSL_FLAG(std::string, compare_with, "",
+          "Another study directory of the same problem at another budget: the report adds this study's test HV "
+          "against that study's, per algorithm (budget.csv) (report).");
+
 ABSL_FLAG(bool, knee, false, "Select the knee of the front (select).");
 ABSL_FLAG(std::string, prefer, "",
           "Select by weights of normalised objectives, e.g. speed=0.7,right_lane=0.3 (select).");

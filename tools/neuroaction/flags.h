@@ -38,6 +38,9 @@ ABSL_DECLARE_FLAG(std::string, suite);
 // and the evaluation flags of coordinator/evaluation_flags.h (--local-workers,
 // --workers, ...) with the security flags of common/service/security_flags.h.
 
+// report
+ABSL_DECLARE_FLAG(std::string, compare_with);
+
 // select
 ABSL_DECLARE_FLAG(bool, knee);
 ABSL_DECLARE_FLAG(std::string, prefer);

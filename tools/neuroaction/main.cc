@@ -22,7 +22,7 @@ constexpr char kUsage[] =
     "  hv --ref r1,r2,... FILE.csv\n"
     "  stats --a FILE --b FILE\n"
     "  experiment --suite paper|smoke|large|FILE.json --out DIR [--local-workers N]\n"
-    "  report DIR\n"
+    "  report DIR [--compare-with OTHER_DIR]\n"
     "  select DIR --knee | --prefer speed=0.7,right_lane=0.3 | --max collision=0 [--on test|train]\n"
     "  drive --policy FILE.safetensors --seeds S1,S2,...|--test-seeds RUN_DIR [--render OUT]\n";
 
