@@ -4,7 +4,7 @@
 
 #include <chrono>
 #include <ctime>
-#include <map>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -20,8 +20,8 @@
 namespace neuroaction::service {
 namespace {
 
-std::vector<uint64_t> Seeds(const v1::Candidate& candidate) {
-  return {candidate.episode_seeds().begin(), candidate.episode_seeds().end()};
+std::span<const uint64_t> Seeds(const v1::Candidate& candidate) {
+  return {candidate.episode_seeds().data(), static_cast<size_t>(candidate.episode_seeds().size())};
 }
 
 // Refuses a request: logs why (the caller only sees the status) and answers.
@@ -90,10 +90,11 @@ grpc::Status WorkerService::Evaluate(grpc::ServerContext* context, const v1::Eva
   const int64_t dimension = policy::ParameterCount((*problem)->evaluator->spec().architecture);
   if (absl::Status s = wire::ValidateDecisions(*request, dimension); !s.ok()) return Refuse(*context, s);
 
-  {
-    std::lock_guard<std::mutex> lock(evaluation_mutex_);
-    EvaluateCandidates(**problem, *request, response);
-  }
+  // Batches of one problem run at the same time on its evaluator's threads
+  // (gRPC calls this on several threads): a batch whose last episodes are
+  // running leaves its free threads to the next batch the coordinator queued
+  // here, instead of idling at the end of every batch.
+  EvaluateCandidates(**problem, *request, response);
   response->set_seconds(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   spdlog::debug("evaluated {} candidates for {} in {:.3f} s", request->candidates_size(), context->peer(),
                 response->seconds());
@@ -106,45 +107,40 @@ void WorkerService::EvaluateCandidates(const CachedProblem& problem, const v1::E
   const int64_t dimension = policy::ParameterCount(evaluator.spec().architecture);
   const problem::BatchOptions options{.include_episodes = request.include_episodes()};
 
-  // Candidates grouped by seed list, groups in order of first appearance.
-  std::map<std::vector<uint64_t>, std::vector<int>> groups;
-  std::vector<const std::vector<uint64_t>*> group_order;
-  for (int i = 0; i < request.candidates_size(); ++i) {
-    auto [it, inserted] = groups.try_emplace(Seeds(request.candidates(i)));
-    if (inserted) group_order.push_back(&it->first);
-    it->second.push_back(i);
+  // Every candidate's episodes in one parallel loop, each on its own seeds
+  // (a coordinator cuts a long seed list into chunks sent as candidates).
+  std::vector<const v1::Candidate*> candidates;
+  std::vector<std::span<const uint64_t>> seeds;
+  candidates.reserve(static_cast<size_t>(request.candidates_size()));
+  for (const v1::Candidate& candidate : request.candidates()) {
+    candidates.push_back(&candidate);
+    seeds.push_back(Seeds(candidate));
   }
+  absl::StatusOr<problem::BatchEvaluation> batch =
+      evaluator.EvaluateEach(wire::DecisionMatrix(candidates, dimension), seeds, options);
 
-  std::vector<v1::CandidateResult> results(static_cast<size_t>(request.candidates_size()));
-  for (const std::vector<uint64_t>* seeds : group_order) {
-    const std::vector<int>& members = groups.at(*seeds);
-    std::vector<const v1::Candidate*> candidates;
-    candidates.reserve(members.size());
-    for (int i : members) candidates.push_back(&request.candidates(i));
-    absl::StatusOr<problem::BatchEvaluation> batch =
-        evaluator.Evaluate(wire::DecisionMatrix(candidates, dimension), *seeds, options);
-    for (size_t k = 0; k < members.size(); ++k) {
-      const v1::Candidate& candidate = *candidates[k];
-      v1::CandidateResult& result = results[static_cast<size_t>(members[k])];
-      if (batch.ok()) {
-        const Eigen::Vector3d objectives = batch->objectives.row(static_cast<Eigen::Index>(k)).transpose();
-        result = options.include_episodes ? wire::CandidateResultToProto(candidate.id(), objectives, batch->episodes[k])
-                                          : wire::CandidateResultToProto(candidate.id(), objectives, {});
-        continue;
-      }
-      // The batch stops at its first failing row; find out which candidates
-      // fail and why, one by one (the same pure function, so the ones that
-      // succeed give the batch's values).
-      absl::StatusOr<problem::PolicyEvaluation> alone =
-          problem::EvaluatePolicy(evaluator.spec(), wire::DecisionView(candidate), *seeds);
-      if (!alone.ok()) {
-        spdlog::warn("candidate {} failed: {}", candidate.id(), std::string(alone.status().message()));
-        result = wire::CandidateErrorToProto(candidate.id(), alone.status());
-      } else {
-        result = options.include_episodes ? wire::CandidateResultToProto(candidate.id(), alone->objectives,
-                                                                         alone->episodes)
-                                          : wire::CandidateResultToProto(candidate.id(), alone->objectives, {});
-      }
+  std::vector<v1::CandidateResult> results(candidates.size());
+  for (size_t k = 0; k < candidates.size(); ++k) {
+    const v1::Candidate& candidate = *candidates[k];
+    v1::CandidateResult& result = results[k];
+    if (batch.ok()) {
+      const Eigen::Vector3d objectives = batch->objectives.row(static_cast<Eigen::Index>(k)).transpose();
+      result = options.include_episodes ? wire::CandidateResultToProto(candidate.id(), objectives, batch->episodes[k])
+                                        : wire::CandidateResultToProto(candidate.id(), objectives, {});
+      continue;
+    }
+    // The batch stops at its first failing row; find out which candidates
+    // fail and why, one by one (the same pure function, so the ones that
+    // succeed give the batch's values).
+    absl::StatusOr<problem::PolicyEvaluation> alone =
+        problem::EvaluatePolicy(evaluator.spec(), wire::DecisionView(candidate), seeds[k]);
+    if (!alone.ok()) {
+      spdlog::warn("candidate {} failed: {}", candidate.id(), std::string(alone.status().message()));
+      result = wire::CandidateErrorToProto(candidate.id(), alone.status());
+    } else {
+      result = options.include_episodes
+                   ? wire::CandidateResultToProto(candidate.id(), alone->objectives, alone->episodes)
+                   : wire::CandidateResultToProto(candidate.id(), alone->objectives, {});
     }
   }
   response->mutable_results()->Reserve(request.candidates_size());

@@ -23,7 +23,6 @@
 #pragma once
 
 #include <cstddef>
-#include <mutex>
 #include <string>
 
 #include "common/service/bearer_token.h"
@@ -63,7 +62,6 @@ class WorkerService final : public v1::Worker::Service {
 
   const WorkerOptions options_;
   ProblemCache problems_;
-  std::mutex evaluation_mutex_;  // one batch at a time
 };
 
 }  // namespace neuroaction::service

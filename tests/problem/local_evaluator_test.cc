@@ -2,8 +2,10 @@
 
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <vector>
 
+#include "common/policy/architecture.h"
 #include "common/problem/problem_spec.h"
 #include "gtest/gtest.h"
 #include "tests/problem/evaluator_conformance.h"
@@ -38,6 +40,50 @@ TEST(LocalEvaluatorTest, RefusesBadThreadCountsAndProblems) {
   ProblemSpec mismatched = spec;
   mismatched.architecture.observation_size = 24;
   EXPECT_EQ(LocalEvaluator::Create(mismatched, 1).status().code(), absl::StatusCode::kInvalidArgument);
+}
+
+// A worker's batch of candidates on different seed lists (one candidate's
+// seeds cut into chunks among them): each row's objectives and episodes are
+// those of Evaluate on that row alone, bit for bit.
+TEST(LocalEvaluatorTest, EachRowOnItsOwnSeedsEqualsEvaluatingItAlone) {
+  const ProblemSpec spec = DefaultSpec();
+  const Eigen::MatrixXd decisions = UniformDecisions(4, policy::ParameterCount(spec.architecture), 11);
+  const std::vector<std::vector<uint64_t>> seeds = {{1, 2, 3}, {4}, {1, 2, 3}, {9, 8}};
+  const std::vector<std::span<const uint64_t>> views(seeds.begin(), seeds.end());
+  std::unique_ptr<LocalEvaluator> evaluator = LocalEvaluator::Create(spec, 2).value();
+  const absl::StatusOr<BatchEvaluation> each = evaluator->EvaluateEach(decisions, views, {.include_episodes = true});
+  ASSERT_TRUE(each.ok()) << each.status();
+  for (Eigen::Index i = 0; i < decisions.rows(); ++i) {
+    const absl::StatusOr<BatchEvaluation> alone =
+        evaluator->Evaluate(decisions.row(i), seeds[static_cast<size_t>(i)], {.include_episodes = true});
+    ASSERT_TRUE(alone.ok()) << alone.status();
+    for (int m = 0; m < 3; ++m) EXPECT_EQ(each->objectives(i, m), alone->objectives(0, m)) << "row " << i;
+    ASSERT_EQ(each->episodes[static_cast<size_t>(i)].size(), seeds[static_cast<size_t>(i)].size());
+    for (size_t j = 0; j < seeds[static_cast<size_t>(i)].size(); ++j) {
+      const EpisodeOutcome& a = each->episodes[static_cast<size_t>(i)][j];
+      const EpisodeOutcome& b = alone->episodes[0][j];
+      EXPECT_EQ(a.seed, seeds[static_cast<size_t>(i)][j]);
+      EXPECT_EQ(a.seed, b.seed);
+      EXPECT_EQ(a.steps, b.steps);
+      EXPECT_EQ(a.high_speed, b.high_speed);
+      EXPECT_EQ(a.right_lane, b.right_lane);
+      EXPECT_EQ(a.collision, b.collision);
+      EXPECT_EQ(a.reward, b.reward);
+    }
+  }
+}
+
+TEST(LocalEvaluatorTest, EachRowNeedsOneNonEmptySeedList) {
+  const ProblemSpec spec = DefaultSpec();
+  const Eigen::MatrixXd decisions = UniformDecisions(2, policy::ParameterCount(spec.architecture), 11);
+  std::unique_ptr<LocalEvaluator> evaluator = LocalEvaluator::Create(spec, 1).value();
+  const std::vector<uint64_t> seeds = {1, 2};
+  const std::vector<std::span<const uint64_t>> one = {seeds};
+  EXPECT_EQ(evaluator->EvaluateEach(decisions, one, {}).status().message(),
+            "Evaluate: 1 seed lists for 2 decision rows, expected one per row");
+  const std::vector<std::span<const uint64_t>> second_empty = {seeds, {}};
+  EXPECT_EQ(evaluator->EvaluateEach(decisions, second_empty, {}).status().message(),
+            "Evaluate: decision row 1 has no episode seeds, expected at least one");
 }
 
 }  // namespace

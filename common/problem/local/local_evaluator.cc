@@ -28,6 +28,13 @@ absl::StatusOr<BatchEvaluation> LocalEvaluator::Evaluate(const Eigen::MatrixXd& 
                                                          std::span<const uint64_t> seeds,
                                                          const BatchOptions& options) {
   if (seeds.empty()) return absl::InvalidArgumentError("Evaluate: no episode seeds, expected at least one");
+  const std::vector<std::span<const uint64_t>> seeds_per_row(static_cast<size_t>(decisions.rows()), seeds);
+  return EvaluateEach(decisions, seeds_per_row, options);
+}
+
+absl::StatusOr<BatchEvaluation> LocalEvaluator::EvaluateEach(const Eigen::MatrixXd& decisions,
+                                                             std::span<const std::span<const uint64_t>> seeds_per_row,
+                                                             const BatchOptions& options) {
   const int64_t dimension = policy::ParameterCount(spec_.architecture);
   if (decisions.rows() > 0 && decisions.cols() != dimension) {
     return absl::InvalidArgumentError(absl::StrCat("Evaluate: decision vectors have ", decisions.cols(),
@@ -35,13 +42,26 @@ absl::StatusOr<BatchEvaluation> LocalEvaluator::Evaluate(const Eigen::MatrixXd& 
                                                    policy::DescribeArchitecture(spec_.architecture), ")"));
   }
   const int64_t rows = decisions.rows();
-  const int64_t episodes_per_row = static_cast<int64_t>(seeds.size());
+  if (static_cast<int64_t>(seeds_per_row.size()) != rows) {
+    return absl::InvalidArgumentError(absl::StrCat("Evaluate: ", seeds_per_row.size(), " seed lists for ", rows,
+                                                   " decision rows, expected one per row"));
+  }
 
   // Decoding is microseconds per row; doing it up front keeps each episode
-  // task free of shared mutable state.
+  // task free of shared mutable state. Task k is episode `seed` of `row`.
   std::vector<policy::MlpPolicy> policies;
   policies.reserve(static_cast<size_t>(rows));
+  struct Task {
+    int64_t row;
+    size_t seed;
+  };
+  std::vector<Task> tasks;
+  std::vector<size_t> first_task;  // per row
   for (int64_t i = 0; i < rows; ++i) {
+    if (seeds_per_row[static_cast<size_t>(i)].empty()) {
+      return absl::InvalidArgumentError(
+          absl::StrCat("Evaluate: decision row ", i, " has no episode seeds, expected at least one"));
+    }
     const Eigen::VectorXd row = decisions.row(i).transpose();
     absl::StatusOr<policy::MlpPolicy> decoded =
         policy::DecodePolicy(spec_.architecture, std::span<const double>(row.data(), static_cast<size_t>(row.size())));
@@ -49,30 +69,30 @@ absl::StatusOr<BatchEvaluation> LocalEvaluator::Evaluate(const Eigen::MatrixXd& 
       return absl::InvalidArgumentError(absl::StrCat("decision row ", i, ": ", decoded.status().message()));
     }
     policies.push_back(*std::move(decoded));
+    first_task.push_back(tasks.size());
+    for (size_t j = 0; j < seeds_per_row[static_cast<size_t>(i)].size(); ++j) tasks.push_back(Task{i, j});
   }
 
-  std::vector<std::optional<absl::StatusOr<EpisodeOutcome>>> outcomes(static_cast<size_t>(rows * episodes_per_row));
-  pool_.ParallelFor(rows * episodes_per_row, [&](int worker, int64_t task) {
-    const int64_t row = task / episodes_per_row;
-    const uint64_t seed = seeds[static_cast<size_t>(task % episodes_per_row)];
-    outcomes[static_cast<size_t>(task)] = RunEpisode(policies[static_cast<size_t>(row)],
-                                                     *envs_[static_cast<size_t>(worker)], seed,
-                                                     spec_.stochastic_actions);
+  std::vector<std::optional<absl::StatusOr<EpisodeOutcome>>> outcomes(tasks.size());
+  pool_.ParallelFor(static_cast<int64_t>(tasks.size()), [&](int worker, int64_t k) {
+    const Task& task = tasks[static_cast<size_t>(k)];
+    outcomes[static_cast<size_t>(k)] =
+        RunEpisode(policies[static_cast<size_t>(task.row)], *envs_[static_cast<size_t>(worker)],
+                   seeds_per_row[static_cast<size_t>(task.row)][task.seed], spec_.stochastic_actions);
   });
 
   BatchEvaluation batch;
   batch.objectives.resize(rows, kObjectiveCount);
   const Eigen::Vector3d weights = ObjectiveWeights(spec_.scaling, spec_.env);
   std::vector<EpisodeOutcome> episodes;
-  episodes.reserve(static_cast<size_t>(episodes_per_row));
   for (int64_t i = 0; i < rows; ++i) {
+    const std::span<const uint64_t> seeds = seeds_per_row[static_cast<size_t>(i)];
     episodes.clear();
-    for (int64_t j = 0; j < episodes_per_row; ++j) {
-      const absl::StatusOr<EpisodeOutcome>& outcome = *outcomes[static_cast<size_t>(i * episodes_per_row + j)];
+    for (size_t j = 0; j < seeds.size(); ++j) {
+      const absl::StatusOr<EpisodeOutcome>& outcome = *outcomes[first_task[static_cast<size_t>(i)] + j];
       if (!outcome.ok()) {
-        return absl::Status(outcome.status().code(),
-                            absl::StrCat("decision row ", i, ", seed ", seeds[static_cast<size_t>(j)], ": ",
-                                         outcome.status().message()));
+        return absl::Status(outcome.status().code(), absl::StrCat("decision row ", i, ", seed ", seeds[j], ": ",
+                                                                  outcome.status().message()));
       }
       episodes.push_back(*outcome);
     }

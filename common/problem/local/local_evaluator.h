@@ -2,6 +2,9 @@
 // mode). Each thread owns one simulator, reused for every episode it runs;
 // the unit of work is one (decision row, seed) episode, so a batch of 50
 // candidates x 2 seeds keeps any number of threads up to 100 busy.
+// Evaluate may be called from several threads at once (a worker process's
+// concurrent batches): the calls share the pool's threads, and a thread's
+// simulator serves one episode at a time whichever call it belongs to.
 #pragma once
 
 #include <memory>
@@ -25,6 +28,15 @@ class LocalEvaluator final : public Evaluator {
 
   absl::StatusOr<BatchEvaluation> Evaluate(const Eigen::MatrixXd& decisions, std::span<const uint64_t> seeds,
                                            const BatchOptions& options) override;
+
+  // Row i on its own seeds, seeds_per_row[i] (one list per row, each
+  // non-empty), all rows' episodes in one parallel loop: what a worker does
+  // with a batch whose candidates carry different seed lists (such as one
+  // candidate's seeds cut into chunks). Row i's result equals Evaluate of
+  // that row alone on seeds_per_row[i].
+  absl::StatusOr<BatchEvaluation> EvaluateEach(const Eigen::MatrixXd& decisions,
+                                               std::span<const std::span<const uint64_t>> seeds_per_row,
+                                               const BatchOptions& options);
 
  private:
   LocalEvaluator(const ProblemSpec& spec, int threads);

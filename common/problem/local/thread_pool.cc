@@ -21,34 +21,28 @@ ThreadPool::~ThreadPool() {
 
 void ThreadPool::ParallelFor(int64_t count, const std::function<void(int, int64_t)>& task) {
   if (count <= 0) return;
-  std::lock_guard<std::mutex> call_lock(call_mutex_);
+  Loop loop{.task = &task, .count = count, .next = 0, .finished = 0};
   std::unique_lock<std::mutex> lock(mutex_);
-  task_ = &task;
-  count_ = count;
-  next_index_ = 0;
-  running_ = size();
-  ++loop_id_;
+  loops_.push_back(&loop);
   work_ready_.notify_all();
-  work_done_.wait(lock, [this] { return running_ == 0; });
-  task_ = nullptr;
+  loop_done_.wait(lock, [&] { return loop.finished == loop.count; });
 }
 
 void ThreadPool::WorkerLoop(int worker) {
-  uint64_t seen_loop = 0;
   std::unique_lock<std::mutex> lock(mutex_);
   while (true) {
-    work_ready_.wait(lock, [&] { return stopping_ || loop_id_ != seen_loop; });
+    work_ready_.wait(lock, [&] { return stopping_ || !loops_.empty(); });
     if (stopping_) return;
-    seen_loop = loop_id_;
     // Episodes take milliseconds, so taking the lock per index costs nothing measurable.
-    while (next_index_ < count_) {
-      const int64_t index = next_index_++;
-      const std::function<void(int, int64_t)>& task = *task_;
-      lock.unlock();
-      task(worker, index);
-      lock.lock();
-    }
-    if (--running_ == 0) work_done_.notify_one();
+    Loop* loop = loops_.front();
+    const int64_t index = loop->next++;
+    if (loop->next == loop->count) loops_.pop_front();
+    lock.unlock();
+    (*loop->task)(worker, index);
+    lock.lock();
+    // The caller returns (and its Loop goes) once it sees the last one
+    // finished, which it can only check under the lock held here.
+    if (++loop->finished == loop->count) loop_done_.notify_all();
   }
 }
 
