@@ -1,6 +1,8 @@
 #include "coordinator/report/budget_comparison.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <set>
 
 #include "absl/strings/str_cat.h"
@@ -62,14 +64,15 @@ absl::StatusOr<BudgetSide> Side(const RunGroup& group) {
   absl::StatusOr<double> median_evaluations = metrics::Median(evaluations);
   if (!median_evaluations.ok()) return median_evaluations.status();
   side.evaluations = *median_evaluations;
-  if (absl::Status s = Describe(Hypervolumes(group, ObjectiveSet::kTest), side.median_hv_test, side.iqr_hv_test);
-      !s.ok()) {
+  side.hv_test = Hypervolumes(group, ObjectiveSet::kTest);
+  if (absl::Status s = Describe(side.hv_test, side.median_hv_test, side.iqr_hv_test); !s.ok()) {
     return s;
   }
   return side;
 }
 
 std::string Short(double value) { return absl::StrFormat("%.4g", value); }
+
 
 std::string Budgets(const std::vector<BudgetComparisonRow>& rows) {
   std::set<double> study, compared;
@@ -79,7 +82,7 @@ std::string Budgets(const std::vector<BudgetComparisonRow>& rows) {
   }
   if (study.size() != 1 || compared.size() != 1) return "At each group's own budgets";
   const double a = *study.begin(), b = *compared.begin();
-  return absl::StrCat("With ", Short(a), " evaluations per run against ", Short(b),
+  return absl::StrCat("With ", EvaluationCount(a), " evaluations per run against ", EvaluationCount(b),
                       b > 0 ? absl::StrFormat(" (%.3gx the budget)", a / b) : "");
 }
 
@@ -151,9 +154,7 @@ absl::StatusOr<BudgetComparison> CompareBudgets(const Study& study, const Study&
     if (!side.ok()) return side.status();
     row.compared = *side;
     row.ratio = row.compared.median_hv_test != 0 ? row.study.median_hv_test / row.compared.median_hv_test : 0;
-    if (absl::Status s = MarkAgainst(Hypervolumes(group, ObjectiveSet::kTest),
-                                     Hypervolumes(*other, ObjectiveSet::kTest), row.test);
-        !s.ok()) {
+    if (absl::Status s = MarkAgainst(row.study.hv_test, row.compared.hv_test, row.test); !s.ok()) {
       return s;
     }
     row.test.median = row.study.median_hv_test;
@@ -172,14 +173,19 @@ absl::StatusOr<BudgetComparison> CompareBudgets(const Study& study, const Study&
   return comparison;
 }
 
+std::string EvaluationCount(double value) {
+  return value == std::floor(value) && std::abs(value) < 1e15 ? absl::StrCat(static_cast<int64_t>(value))
+                                                             : metrics::FormatNumber(value);
+}
+
 std::string BudgetComparisonCsv(const BudgetComparison& comparison) {
   const auto number = [](double value) { return metrics::FormatNumber(value); };
   std::string csv = absl::StrCat(kBudgetComparisonHeader, "\n");
   for (const BudgetComparisonRow& row : comparison.rows) {
     absl::StrAppend(&csv, row.algorithm);
     for (const BudgetSide* side : {&row.study, &row.compared}) {
-      absl::StrAppend(&csv, ",", side->runs, ",", number(side->evaluations), ",", number(side->median_hv_test), ",",
-                      number(side->iqr_hv_test));
+      absl::StrAppend(&csv, ",", side->runs, ",", EvaluationCount(side->evaluations), ",",
+                      number(side->median_hv_test), ",", number(side->iqr_hv_test));
     }
     absl::StrAppend(&csv, ",", number(row.ratio), ",", number(row.test.p), ",", row.test.mark, "\n");
   }

@@ -32,6 +32,7 @@ struct BudgetSide {
   double evaluations = 0;  // per run, the median over the runs
   double median_hv_test = 0;
   double iqr_hv_test = 0;
+  std::vector<double> hv_test;  // per run, in run order
 };
 
 struct BudgetComparisonRow {
@@ -61,7 +62,12 @@ inline constexpr char kBudgetComparisonHeader[] =
     "algorithm,runs,evaluations,median_hv_test,iqr_hv_test,compared_runs,compared_evaluations,"
     "compared_median_hv_test,compared_iqr_hv_test,ratio_median_hv_test,p_test,mark_test";
 
-// CSV with the header above (budget.csv); numbers in shortest round-trip form.
+// An evaluation count as written: an integer as one (100000, not 1e+05), a
+// median between two counts as a number (1000.5).
+std::string EvaluationCount(double value);
+
+// CSV with the header above (budget.csv); evaluations as EvaluationCount, other
+// numbers in shortest round-trip form.
 std::string BudgetComparisonCsv(const BudgetComparison& comparison);
 
 }  // namespace neuroaction::coordinator::report

@@ -11,6 +11,7 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <set>
 #include <system_error>
 
 #include "absl/strings/str_cat.h"
@@ -203,6 +204,51 @@ absl::StatusOr<Figure> PlotDispersion(const std::vector<Table1Row>& rows, const 
   return Figure{"dispersion.png", "Normalised dispersion (paper Fig. 2)",
                 "Interquartile range of the runs' hypervolume divided by its median, per algorithm, on the training "
                 "and on the held-out test seeds."};
+}
+
+absl::StatusOr<Figure> PlotBudgetComparison(const BudgetComparison& comparison, const std::string& report_dir) {
+  absl::StatusOr<std::string> plots = PlotsDirectory(report_dir);
+  if (!plots.ok()) return plots.status();
+  // One data block (gnuplot index) per group and side: the runs' hv_test.
+  std::string data = "# hv_test per run; blocks: group 1 this study, group 1 compared, group 2 this study, ...\n";
+  std::vector<std::string> tics, commands;
+  const auto side_title = [](const char* which, const std::vector<BudgetComparisonRow>& rows, bool study) {
+    std::set<double> budgets;
+    for (const BudgetComparisonRow& row : rows) budgets.insert(study ? row.study.evaluations : row.compared.evaluations);
+    return budgets.size() == 1 ? absl::StrCat(which, " (", EvaluationCount(*budgets.begin()), " evaluations / run)")
+                               : std::string(which);
+  };
+  const std::string titles[2] = {side_title("this study", comparison.rows, true),
+                                 side_title(comparison.compared_directory.c_str(), comparison.rows, false)};
+  for (size_t g = 0; g < comparison.rows.size(); ++g) {
+    const BudgetComparisonRow& row = comparison.rows[g];
+    tics.push_back(absl::StrCat(Quoted(row.display), " ", g + 1));
+    const BudgetSide* sides[2] = {&row.study, &row.compared};
+    for (size_t side = 0; side < 2; ++side) {
+      for (const double value : sides[side]->hv_test) absl::StrAppend(&data, Num(value), "\n");
+      data += "\n\n";
+      const std::string x = absl::StrCat("(", Num(static_cast<double>(g + 1) + (side == 0 ? 0.2 : -0.2)), ")");
+      const size_t block = 2 * g + side;
+      commands.push_back(absl::StrCat("'budget_hv_test.dat' index ", block, " using ", x,
+                                      ":1 with boxplot lc rgb '", Color(side), "' ",
+                                      g == 0 ? absl::StrCat("title ", Quoted(titles[side])) : "notitle"));
+      commands.push_back(absl::StrCat("'budget_hv_test.dat' index ", block, " using ", x,
+                                      ":1 with points pt 7 ps 0.8 lc rgb '#222222' notitle"));
+    }
+  }
+  if (commands.empty()) return absl::NotFoundError("no compared groups to plot");
+  if (absl::Status s = io::WriteFile((fs::path(*plots) / "budget_hv_test.dat").string(), data); !s.ok()) return s;
+  std::string script = Preamble("budget_hv_test", 900, 520);
+  absl::StrAppend(&script, "set key below\nset style fill solid 0.35 border -1\nset style boxplot nooutliers\n",
+                  "set boxwidth 0.3\n",
+                  "set xrange [0.4:", comparison.rows.size() + 0.6, "]\nset xtics (", absl::StrJoin(tics, ", "),
+                  ")\nset ylabel 'hypervolume on the test seeds'\n", "plot ", absl::StrJoin(commands, ", \\\n     "),
+                  "\n");
+  if (absl::Status s = WriteAndPlot(*plots, "budget_hv_test", script); !s.ok()) return s;
+  return Figure{"budget_hv_test.png", "Test hypervolume at both budgets",
+                absl::StrCat("Each run's hypervolume on the held-out test seeds (points) and their box (median, "
+                             "quartiles, whiskers to the extremes) per algorithm: ", titles[0], " and ", titles[1],
+                             ".")};
 }
 
 absl::StatusOr<std::vector<Figure>> PlotFronts(const Study& study, const std::string& report_dir) {

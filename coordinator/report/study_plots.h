@@ -10,6 +10,7 @@
 
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
+#include "coordinator/report/budget_comparison.h"
 #include "coordinator/report/result_tables.h"
 #include "coordinator/report/study_directory.h"
 
@@ -36,6 +37,11 @@ absl::StatusOr<Figure> PlotDispersion(const std::vector<Table1Row>& rows, const 
 // as rewards (-speed, -right_lane, collision), in 3-D and as the speed vs
 // right-lane projection.
 absl::StatusOr<std::vector<Figure>> PlotFronts(const Study& study, const std::string& report_dir);
+
+// budget_hv_test.png (with --compare-with): per compared algorithm group, a
+// box (median, quartiles, whiskers to the extremes) and the points of its
+// runs' hv_test at each of the two budgets.
+absl::StatusOr<Figure> PlotBudgetComparison(const BudgetComparison& comparison, const std::string& report_dir);
 
 // Runs gnuplot on `script` in `directory` and writes the PNG it draws to
 // `png` (io::WriteFile) and its messages to `script`.log; FailedPrecondition

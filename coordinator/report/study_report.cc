@@ -160,6 +160,11 @@ absl::Status WriteStudyReport(const std::string& directory, const std::string& c
   if (!fronts.ok()) return fronts.status();
   content.figures = {*history, *dispersion};
   content.figures.insert(content.figures.end(), fronts->begin(), fronts->end());
+  if (content.budget) {
+    absl::StatusOr<Figure> budget_figure = PlotBudgetComparison(*content.budget, report_dir);
+    if (!budget_figure.ok()) return budget_figure.status();
+    content.figures.push_back(*budget_figure);
+  }
 
   absl::StatusOr<std::vector<Figure>> strips = RenderChosenPolicies(*study, report_dir);
   if (!strips.ok()) return strips.status();

@@ -14,7 +14,8 @@
 //   budget.csv                   with `compare_with` (another study of the
 //                                same problem at another budget): its test
 //                                HV against this study's, per algorithm
-//                                (budget_comparison.h), also in the documents
+//                                (budget_comparison.h), also in the documents,
+//                                and budget_hv_test.png
 // Progress goes to spdlog (stderr). A missing or incomplete run stops the
 // report with an error naming it.
 #pragma once

@@ -164,40 +164,51 @@ TEST_F(ReportCliTest, Table2HasTheNsga2RowAndTheDocumentsCarryBothTables) {
   EXPECT_NE(latex.find("MOEA/D & 2 &"), std::string::npos) << latex;
 }
 
-TEST_F(ReportCliTest, FiguresAreRealPngsWithContent) {
-  ASSERT_EQ(report_->exit_code, 0) << report_->err;
-  for (const char* name : {"hv_over_evaluations.png", "dispersion.png", "fronts_3d.png", "fronts_speed_right_lane.png",
-                           "policy_knee.png", "policy_fastest.png", "policy_right_lane.png"}) {
-    const std::string bytes = ReadText(ReportDir() / name);
-    ASSERT_GE(bytes.size(), 33u) << name;
-    EXPECT_EQ(bytes.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << name;
-    EXPECT_EQ(bytes.substr(12, 4), "IHDR") << name;
-    const absl::StatusOr<render::SurfacePtr> image = render::ReadPng((ReportDir() / name).string());
-    ASSERT_TRUE(image.ok()) << image.status();
-    const int width = cairo_image_surface_get_width(image->get());
-    const int height = cairo_image_surface_get_height(image->get());
-    EXPECT_GE(width, 300) << name;
-    EXPECT_GE(height, 200) << name;
-    std::set<uint32_t> colours;
-    for (int y = 0; y < height; y += 3) {
-      for (int x = 0; x < width; x += 3) {
-        const render::Pixel p = render::PixelAt(image->get(), x, y);
-        colours.insert(uint32_t{p.r} << 16 | uint32_t{p.g} << 8 | p.b);
-      }
+// A PNG of at least 300 x 200 pixels with more than a few colours.
+void ExpectRealPng(const fs::path& path) {
+  const std::string name = path.filename().string();
+  const std::string bytes = ReadText(path);
+  ASSERT_GE(bytes.size(), 33u) << name;
+  EXPECT_EQ(bytes.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << name;
+  EXPECT_EQ(bytes.substr(12, 4), "IHDR") << name;
+  const absl::StatusOr<render::SurfacePtr> image = render::ReadPng(path.string());
+  ASSERT_TRUE(image.ok()) << image.status();
+  const int width = cairo_image_surface_get_width(image->get());
+  const int height = cairo_image_surface_get_height(image->get());
+  EXPECT_GE(width, 300) << name;
+  EXPECT_GE(height, 200) << name;
+  std::set<uint32_t> colours;
+  for (int y = 0; y < height; y += 3) {
+    for (int x = 0; x < width; x += 3) {
+      const render::Pixel p = render::PixelAt(image->get(), x, y);
+      colours.insert(uint32_t{p.r} << 16 | uint32_t{p.g} << 8 | p.b);
     }
-    EXPECT_GE(colours.size(), 8u) << name << " is nearly one colour";
   }
+  EXPECT_GE(colours.size(), 8u) << name << " is nearly one colour";
 }
 
-TEST_F(ReportCliTest, HtmlIsOneSelfContainedPage) {
-  ASSERT_EQ(report_->exit_code, 0) << report_->err;
-  const std::string html = ReadText(ReportDir() / "report.html");
+size_t InlinedImages(const std::string& html) {
   size_t images = 0;
   for (size_t at = html.find("src=\"data:image/png;base64,"); at != std::string::npos;
        at = html.find("src=\"data:image/png;base64,", at + 1)) {
     ++images;
   }
-  EXPECT_EQ(images, 7u);
+  return images;
+}
+
+TEST_F(ReportCliTest, FiguresAreRealPngsWithContent) {
+  ASSERT_EQ(report_->exit_code, 0) << report_->err;
+  for (const char* name : {"hv_over_evaluations.png", "dispersion.png", "fronts_3d.png", "fronts_speed_right_lane.png",
+                           "policy_knee.png", "policy_fastest.png", "policy_right_lane.png"}) {
+    ExpectRealPng(ReportDir() / name);
+  }
+  EXPECT_FALSE(fs::exists(ReportDir() / "budget.csv")) << "only with --compare-with";
+}
+
+TEST_F(ReportCliTest, HtmlIsOneSelfContainedPage) {
+  ASSERT_EQ(report_->exit_code, 0) << report_->err;
+  const std::string html = ReadText(ReportDir() / "report.html");
+  EXPECT_EQ(InlinedImages(html), 7u);
   EXPECT_EQ(html.find("src=\"http"), std::string::npos);
   EXPECT_EQ(html.find("href=\"http"), std::string::npos);
   EXPECT_NE(html.find("<table>"), std::string::npos);
@@ -353,7 +364,10 @@ TEST_F(ReportCliTest, BudgetComparisonHoldsBothBudgetsRecomputedFromTheRuns) {
   EXPECT_NE(markdown.find(absl::StrCat("| NSGA-II | 2 | ", row[2], " |")), std::string::npos) << markdown;
   EXPECT_NE(markdown.find("moead only in " + study), std::string::npos) << markdown;
   EXPECT_NE(ReadText(larger / "report" / "tables.tex").find("\\label{tab:budget}"), std::string::npos);
-  EXPECT_NE(ReadText(larger / "report" / "report.html").find("<h2>Budget comparison</h2>"), std::string::npos);
+  const std::string html = ReadText(larger / "report" / "report.html");
+  EXPECT_NE(html.find("<h2>Budget comparison</h2>"), std::string::npos);
+  ExpectRealPng(larger / "report" / "budget_hv_test.png");
+  EXPECT_EQ(InlinedImages(html), 8u) << "the seven figures and the budget plot";
 }
 
 // A copy of the larger study whose run seed-0 claims another `key` of its
