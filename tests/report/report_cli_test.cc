@@ -14,6 +14,7 @@
 
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
 #include "common/metrics/rank_sum_test.h"
@@ -363,6 +364,13 @@ TEST_F(ReportCliTest, BudgetComparisonHoldsBothBudgetsRecomputedFromTheRuns) {
   EXPECT_NE(markdown.find("## Budget comparison"), std::string::npos) << markdown;
   EXPECT_NE(markdown.find(absl::StrCat("| NSGA-II | 2 | ", row[2], " |")), std::string::npos) << markdown;
   EXPECT_NE(markdown.find("moead only in " + study), std::string::npos) << markdown;
+  // The sentence is made from the numbers: budgets, the ratio and both medians.
+  EXPECT_NE(markdown.find(absl::StrCat("With ", row[2], " evaluations per run against ", row[6])), std::string::npos)
+      << markdown;
+  EXPECT_NE(markdown.find(absl::StrFormat("NSGA-II (%.3gx: %.4g vs %.4g, p = %.3g)", Number(row[9]), Number(row[3]),
+                                          Number(row[7]), Number(row[10]))),
+            std::string::npos)
+      << markdown;
   EXPECT_NE(ReadText(larger / "report" / "tables.tex").find("\\label{tab:budget}"), std::string::npos);
   const std::string html = ReadText(larger / "report" / "report.html");
   EXPECT_NE(html.find("<h2>Budget comparison</h2>"), std::string::npos);
