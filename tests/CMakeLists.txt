@@ -6,8 +6,9 @@ set(NEUROACTION_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 # neuroaction_test(name SOURCES ... LIBS ...): one GoogleTest binary, tests discovered for ctest.
 function(neuroaction_test name)
   # RESOURCE_LOCK: tests that share a machine-wide resource (podman's image
-  # store) and so must not run at the same time under ctest -j.
-  cmake_parse_arguments(T "" "RESOURCE_LOCK" "SOURCES;LIBS" ${ARGN})
+  # store, network namespaces) and so must not run at the same time under
+  # ctest -j. TIMEOUT: seconds per test (default 600).
+  cmake_parse_arguments(T "" "RESOURCE_LOCK;TIMEOUT" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   neuroaction_strict(${name})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
@@ -15,7 +16,10 @@ function(neuroaction_test name)
   target_compile_definitions(${name} PRIVATE
     NEUROACTION_TEST_DATA_DIR="${NEUROACTION_TEST_DATA_DIR}"
     NEUROACTION_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
-  set(properties TIMEOUT 600)
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 600)
+  endif()
+  set(properties TIMEOUT ${T_TIMEOUT})
   if(T_RESOURCE_LOCK)
     list(APPEND properties RESOURCE_LOCK ${T_RESOURCE_LOCK})
   endif()

@@ -33,10 +33,18 @@ endif()
 # namespaces can be made, on veth links between them).
 neuroaction_test(coordinator_distributed_test SOURCES distributed_test.cc
   LIBS nlohmann_json::nlohmann_json SQLite::SQLite3)
-neuroaction_test(coordinator_netns_test SOURCES netns_test.cc LIBS nlohmann_json::nlohmann_json SQLite::SQLite3)
+neuroaction_test(coordinator_netns_test SOURCES netns_test.cc LIBS nlohmann_json::nlohmann_json SQLite::SQLite3
+  RESOURCE_LOCK netns)
+# Many short suite runs on workers under a seeded schedule of kills, restarts,
+# freezes and link cuts (about a minute per test; NEUROACTION_SOAK_RUNS for
+# the long soak). The lock keeps the two soaks and the netns test apart: each
+# wants the machine's two cores, and they share the 10.x veth subnets.
+neuroaction_test(coordinator_soak_test SOURCES soak_test.cc LIBS nlohmann_json::nlohmann_json SQLite::SQLite3
+  RESOURCE_LOCK netns TIMEOUT 240)
 foreach(binary neuroaction neuroaction-coordinator neuroaction-worker neuroaction-status)
   if(TARGET ${binary})
     add_dependencies(coordinator_distributed_test ${binary})
     add_dependencies(coordinator_netns_test ${binary})
+    add_dependencies(coordinator_soak_test ${binary})
   endif()
 endforeach()

@@ -3,10 +3,7 @@
 // keeps the TCP connection open with its data queued, so nothing but the
 // call deadline notices; the batch must go to the other worker and the run
 // end with the embedded run's directory. Needs root and `ip netns`; skipped,
-// saying why, where namespaces cannot be made. Namespaces (and with them the
-// veth links) are deleted in teardown.
-#include <unistd.h>
-
+// saying why, where namespaces cannot be made (tests/support/network_namespaces.h).
 #include <chrono>
 #include <memory>
 #include <string>
@@ -16,6 +13,7 @@
 #include "nlohmann/json.hpp"
 #include "tests/support/binary_test.h"
 #include "tests/support/child_process.h"
+#include "tests/support/network_namespaces.h"
 #include "tests/support/ports.h"
 #include "tests/support/run_directory.h"
 
@@ -34,45 +32,20 @@ class NetnsTest : public neuroaction::testing::BinaryTest {
  protected:
   void SetUp() override {
     BinaryTest::SetUp();
-    if (::geteuid() != 0) GTEST_SKIP() << "network namespaces need root";
-    if (RunShell("command -v ip").exit_code != 0) GTEST_SKIP() << "the ip tool (iproute2) is not installed";
-    const int id = static_cast<int>(::getpid() % 40000);
-    subnet_ = 200 + static_cast<int>(::getpid() % 50);
-    for (int w = 1; w <= 2; ++w) {
-      const std::string ns = "na" + std::to_string(id) + "w" + std::to_string(w);
-      const std::string veth = "na" + std::to_string(id) + "v" + std::to_string(w);
-      const CommandResult made = RunShell("ip netns add " + ns);
-      if (made.exit_code != 0) GTEST_SKIP() << "cannot create a network namespace here: " << made.err;
-      namespaces_.push_back(ns);
-      veths_.push_back(veth);
-      const std::string host = Ip(w, 1);
-      const std::string peer = Ip(w, 2);
-      const CommandResult link = RunShell(
-          "ip link add " + veth + " type veth peer name eth0 netns " + ns + " && ip addr add " + host + "/24 dev " +
-          veth + " && ip link set " + veth + " up && ip netns exec " + ns + " ip addr add " + peer +
-          "/24 dev eth0 && ip netns exec " + ns + " ip link set eth0 up && ip netns exec " + ns + " ip link set lo up");
-      if (link.exit_code != 0) GTEST_SKIP() << "cannot link a network namespace with veth: " << link.err;
-    }
+    std::string why;
+    hosts_ = neuroaction::testing::NamespaceHosts::Make(2, dir_, why);
+    if (hosts_ == nullptr) GTEST_SKIP() << why;
   }
 
   void TearDown() override {
     processes_.clear();  // kills them
-    for (const std::string& ns : namespaces_) {
-      const CommandResult gone = RunShell("ip netns del " + ns);
-      EXPECT_EQ(gone.exit_code, 0) << gone.err;
-    }
+    hosts_.reset();      // deletes the namespaces
     BinaryTest::TearDown();
   }
 
-  // Worker w's link: host side .1, namespace side .2.
-  std::string Ip(int w, int host) const {
-    return "10." + std::to_string(subnet_) + "." + std::to_string(w) + "." + std::to_string(host);
-  }
-  std::string WorkerAddress(int w) const { return Ip(w, 2) + ":50051"; }
+  std::string WorkerAddress(int w) const { return hosts_->Ip(w) + ":50051"; }
 
-  int subnet_ = 0;
-  std::vector<std::string> namespaces_;
-  std::vector<std::string> veths_;
+  std::unique_ptr<neuroaction::testing::NamespaceHosts> hosts_;
   std::vector<std::unique_ptr<ChildProcess>> processes_;
 };
 
@@ -83,11 +56,11 @@ TEST_F(NetnsTest, ALinkCutMidRunIsNoticedByTheDeadlineAndChangesNothing) {
   ASSERT_EQ(embedded.exit_code, 0) << embedded.err;
 
   for (int w = 1; w <= 2; ++w) {
-    processes_.push_back(std::make_unique<ChildProcess>(
-        std::vector<std::string>{"/usr/sbin/ip", "netns", "exec", namespaces_[static_cast<size_t>(w - 1)],
-                                 kBin + "/neuroaction-worker", "--listen", WorkerAddress(w), "--threads", "1",
-                                 "--insecure"},  // a veth address: plaintext off loopback
-        Path("worker" + std::to_string(w) + ".out"), Path("worker" + std::to_string(w) + ".err")));
+    std::vector<std::string> argv = hosts_->Exec(w);
+    argv.insert(argv.end(), {kBin + "/neuroaction-worker", "--listen", WorkerAddress(w), "--threads", "1",
+                             "--insecure"});  // a veth address: plaintext off loopback
+    processes_.push_back(std::make_unique<ChildProcess>(argv, Path("worker" + std::to_string(w) + ".out"),
+                                                        Path("worker" + std::to_string(w) + ".err")));
   }
   const int status_port = neuroaction::testing::FreePortRange(1);
   ASSERT_NE(status_port, 0);
@@ -113,7 +86,7 @@ TEST_F(NetnsTest, ALinkCutMidRunIsNoticedByTheDeadlineAndChangesNothing) {
       },
       seconds(60));
   ASSERT_TRUE(busy) << coordinator.err();
-  const CommandResult cut = RunShell("ip link set " + veths_[0] + " down");
+  const CommandResult cut = hosts_->SetLink(1, /*up=*/false);
   ASSERT_EQ(cut.exit_code, 0) << cut.err;
 
   const std::optional<int> code = coordinator.Wait(std::chrono::milliseconds(120000));

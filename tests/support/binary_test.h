@@ -29,6 +29,23 @@ inline std::string ReadText(const std::filesystem::path& path) {
   return text.str();
 }
 
+// Runs a shell command line, capturing its stdout and stderr through files
+// in `scratch` (named after the calling thread, so threads may run at once).
+inline CommandResult RunShellIn(const std::filesystem::path& scratch, const std::string& command_line) {
+  const std::string stem = (scratch / ".command-").string() + std::to_string(::gettid());
+  const std::string out = stem + ".stdout";
+  const std::string err = stem + ".stderr";
+  const std::string command = "{ " + command_line + " ; } >" + out + " 2>" + err;
+  const int status = std::system(command.c_str());
+  CommandResult result;
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  result.out = ReadText(out);
+  result.err = ReadText(err);
+  std::filesystem::remove(out);
+  std::filesystem::remove(err);
+  return result;
+}
+
 class BinaryTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -55,17 +72,7 @@ class BinaryTest : public ::testing::Test {
   }
 
   // Runs a shell command line, capturing its stdout and stderr.
-  CommandResult RunShell(const std::string& command_line) const {
-    const std::string out = Path(".stdout");
-    const std::string err = Path(".stderr");
-    const std::string command = "{ " + command_line + " ; } >" + out + " 2>" + err;
-    const int status = std::system(command.c_str());
-    CommandResult result;
-    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    result.out = ReadText(out);
-    result.err = ReadText(err);
-    return result;
-  }
+  CommandResult RunShell(const std::string& command_line) const { return RunShellIn(dir_, command_line); }
 
   // The `neuroaction` command-line tool.
   CommandResult RunTool(const std::string& arguments) const { return RunBinary("neuroaction", arguments); }

@@ -1,12 +1,15 @@
-// Free TCP ports on 127.0.0.1 for tests that start servers.
+// Free TCP ports on 127.0.0.1 for tests that start servers, and whether a
+// server listens.
 #pragma once
 
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
+#include <sys/time.h>
 #include <unistd.h>
 
 #include <cstdint>
+#include <string>
 
 namespace neuroaction::testing {
 
@@ -21,6 +24,23 @@ inline bool PortIsFree(int port) {
   const bool free = ::bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof(address)) == 0;
   ::close(fd);
   return free;
+}
+
+// True when something accepts TCP connections at ip:port now (a server
+// that listens), within a second.
+inline bool Accepts(const std::string& ip, int port) {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  if (fd < 0) return false;
+  timeval timeout{};
+  timeout.tv_sec = 1;
+  ::setsockopt(fd, SOL_SOCKET, SO_SNDTIMEO, &timeout, sizeof(timeout));
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_port = htons(static_cast<uint16_t>(port));
+  const bool connected = ::inet_pton(AF_INET, ip.c_str(), &address.sin_addr) == 1 &&
+                         ::connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof(address)) == 0;
+  ::close(fd);
+  return connected;
 }
 
 // The first of `count` consecutive free ports, searched from a start that

@@ -7,6 +7,8 @@
 #pragma once
 
 #include <algorithm>
+#include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <sstream>
 #include <string>
@@ -80,20 +82,22 @@ inline const std::vector<std::string>& RunStoreQueries() {
   return queries;
 }
 
-// `actual` holds the same run as `expected` (see above).
+// `actual` holds the same run as `expected` (see above); or the same runs,
+// for a directory of run directories (a suite's).
 inline void ExpectSameRunDirectory(const std::filesystem::path& actual, const std::filesystem::path& expected) {
   const std::vector<std::string> files = RunFiles(expected);
   ASSERT_FALSE(files.empty()) << expected << " holds no files";
   ASSERT_EQ(RunFiles(actual), files) << actual << " vs " << expected;
   for (const std::string& file : files) {
-    if (file == "run.sqlite") {
+    const std::string name = std::filesystem::path(file).filename().string();
+    if (name == "run.sqlite") {
       for (const std::string& sql : RunStoreQueries()) {
         EXPECT_EQ(Rows(actual / file, sql), Rows(expected / file, sql))
             << sql << " differs between " << actual << " and " << expected;
       }
       continue;
     }
-    EXPECT_EQ(WithoutTimings(file, ReadText(actual / file)), WithoutTimings(file, ReadText(expected / file)))
+    EXPECT_EQ(WithoutTimings(name, ReadText(actual / file)), WithoutTimings(name, ReadText(expected / file)))
         << file << " differs between " << actual << " and " << expected;
   }
 }
@@ -106,6 +110,34 @@ inline int64_t WorkersInRunStore(const std::filesystem::path& directory) {
       << store << ": evaluations without their worker";
   const std::vector<std::string> workers = Rows(store, "SELECT COUNT(DISTINCT worker) FROM evaluations");
   return workers.size() == 1 && workers[0].size() > 2 ? std::stoll(workers[0].substr(1)) : -1;
+}
+
+// Nothing lost, nothing counted twice, whatever happened to the workers: in
+// the run store of the finished run in `directory` (without noise_handling),
+// every planned generation g holds exactly the candidates (g-1)P .. gP-1 (P
+// the run's population) and its generations row counts gP evaluations
+// (docs/run-store.md).
+inline void ExpectEveryCandidateOnce(const std::filesystem::path& directory) {
+  const std::filesystem::path store = directory / "run.sqlite";
+  const std::vector<std::string> run = Rows(store, "SELECT population, planned_generations FROM run");
+  ASSERT_EQ(run.size(), 1u) << store;
+  int64_t population = 0;
+  int64_t generations = 0;
+  ASSERT_EQ(std::sscanf(run[0].c_str(), "i%ld|i%ld|", &population, &generations), 2) << store << ": " << run[0];
+  std::vector<std::string> candidates;
+  std::vector<std::string> counts;
+  for (int64_t g = 1; g <= generations; ++g) {
+    const std::string p = std::to_string(population);
+    candidates.push_back("i" + std::to_string(g) + "|i" + p + "|i" + p + "|i" + std::to_string((g - 1) * population) +
+                         "|i" + std::to_string(g * population - 1) + "|");
+    counts.push_back("i" + std::to_string(g) + "|i" + std::to_string(g * population) + "|");
+  }
+  EXPECT_EQ(Rows(store,
+                 "SELECT generation, COUNT(*), COUNT(DISTINCT candidate), MIN(candidate), MAX(candidate) "
+                 "FROM evaluations GROUP BY generation ORDER BY generation"),
+            candidates)
+      << store << ": generation, evaluations, distinct candidates, first and last candidate";
+  EXPECT_EQ(Rows(store, "SELECT generation, evaluations FROM generations ORDER BY generation"), counts) << store;
 }
 
 }  // namespace neuroaction::testing
