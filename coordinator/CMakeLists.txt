@@ -31,6 +31,7 @@ target_link_libraries(neuroaction_coordinator
 # neuroaction_coordinator so that the generation loop never links gRPC.
 add_library(neuroaction_coordinator_remote
   batch_scheduler.cc
+  episode_chunks.cc
   worker_pool.cc
   worker_client.cc
   remote_evaluator.cc

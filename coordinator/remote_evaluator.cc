@@ -7,10 +7,12 @@
 
 #include "absl/strings/str_cat.h"
 #include "common/policy/encoding.h"
-#include "common/wire/candidate_proto.h"
+#include "common/problem/objectives.h"
 #include "common/problem/problem_spec_hash.h"
+#include "common/wire/candidate_proto.h"
 #include "common/wire/problem_spec_proto.h"
 #include "common/wire/request_validation.h"
+#include "coordinator/episode_chunks.h"
 #include "coordinator/log_text.h"
 #include "coordinator/worker_client.h"
 #include "spdlog/spdlog.h"
@@ -37,20 +39,45 @@ std::string Describe(const absl::Status& status) {
 
 }  // namespace
 
-// One Evaluate call in progress.
+// One Evaluate call in progress. The scheduler's rows are the job's items:
+// the decision rows, or with chunks, the chunks of their seeds.
 struct RemoteEvaluator::Job {
   uint64_t id = 0;
   const Eigen::MatrixXd* decisions = nullptr;
   std::span<const uint64_t> seeds;
+  std::vector<EpisodeChunk> chunks;  // empty: item i is row i on every seed
+  // Asked of the workers: the caller's wish, and always with chunks (the
+  // coordinator joins their episodes).
   bool include_episodes = false;
+  int episodes_per_item = 0;  // at most
   BatchScheduler scheduler;
   Job(uint64_t id, const Eigen::MatrixXd& decisions, std::span<const uint64_t> seeds, bool include_episodes,
-      const SchedulerOptions& options)
+      std::vector<EpisodeChunk> chunks, const SchedulerOptions& options)
       : id(id),
         decisions(&decisions),
         seeds(seeds),
-        include_episodes(include_episodes),
-        scheduler(decisions.rows(), static_cast<int>(seeds.size()), options) {}
+        chunks(std::move(chunks)),
+        include_episodes(include_episodes || !this->chunks.empty()),
+        episodes_per_item(this->chunks.empty() ? static_cast<int>(seeds.size()) : MaxChunkSeeds(this->chunks)),
+        scheduler(this->chunks.empty() ? decisions.rows() : static_cast<int64_t>(this->chunks.size()),
+                  episodes_per_item, options) {}
+
+  static int MaxChunkSeeds(const std::vector<EpisodeChunk>& chunks) {
+    size_t most = 0;
+    for (const EpisodeChunk& chunk : chunks) most = std::max(most, chunk.seeds);
+    return static_cast<int>(most);
+  }
+
+  // Adds item `item` to the request: its row's decision vector, its seeds.
+  void AddItem(int64_t item, v1::EvaluateRequest* request) const {
+    if (chunks.empty()) {
+      wire::AddCandidate(static_cast<uint64_t>(item), *decisions, item, seeds, request);
+      return;
+    }
+    const EpisodeChunk& chunk = chunks[static_cast<size_t>(item)];
+    wire::AddCandidate(static_cast<uint64_t>(item), *decisions, chunk.row, seeds.subspan(chunk.first_seed, chunk.seeds),
+                       request);
+  }
 };
 
 // One batch sent to one worker.
@@ -90,11 +117,11 @@ absl::StatusOr<std::unique_ptr<RemoteEvaluator>> RemoteEvaluator::Create(const p
         " s: expected positive timeouts (the worker timeout may be 0)"));
   }
   if (options.pool.queue_depth < 1 || options.scheduler.max_batch_rows < 1 ||
-      !(options.scheduler.guided_factor >= 1)) {
-    return absl::InvalidArgumentError(absl::StrCat("remote evaluator: queue depth ", options.pool.queue_depth,
-                                                   ", max batch rows ", options.scheduler.max_batch_rows,
-                                                   ", guided factor ", options.scheduler.guided_factor,
-                                                   ": expected at least 1 each"));
+      !(options.scheduler.guided_factor >= 1) || options.max_episodes_per_candidate < 1) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "remote evaluator: queue depth ", options.pool.queue_depth, ", max batch rows ",
+        options.scheduler.max_batch_rows, ", guided factor ", options.scheduler.guided_factor,
+        ", max episodes per candidate ", options.max_episodes_per_candidate, ": expected at least 1 each"));
   }
   return std::unique_ptr<RemoteEvaluator>(new RemoteEvaluator(spec, options));
 }
@@ -240,9 +267,9 @@ void RemoteEvaluator::OnProbeDone(const std::string& address, const absl::Status
 std::vector<std::shared_ptr<RemoteEvaluator::Call>> RemoteEvaluator::Dispatch(Job& job, Clock::time_point now) {
   std::vector<std::shared_ptr<Call>> started;
   const int live_threads = pool_.LiveThreads();
-  double fallback_seconds_per_row = 0;  // for workers without an estimate of their own
+  double fallback_seconds_per_episode = 0;  // for workers without an estimate of their own
   for (const Worker* worker : pool_.WithFreeSlots()) {
-    fallback_seconds_per_row = std::max(fallback_seconds_per_row, worker->seconds_per_row);
+    fallback_seconds_per_episode = std::max(fallback_seconds_per_episode, worker->seconds_per_episode);
   }
   // Round by round, one batch per worker with a free slot, so that every
   // worker has its first batch before any gets its second.
@@ -255,7 +282,9 @@ std::vector<std::shared_ptr<RemoteEvaluator::Call>> RemoteEvaluator::Dispatch(Jo
       if (full[w] || worker.batches_in_flight >= pool_.options().queue_depth) continue;
       const auto cap = max_rows_.find(worker.address);
       const int max_rows = cap == max_rows_.end() ? options_.scheduler.max_batch_rows : cap->second;
-      const double seconds_per_row = worker.seconds_per_row > 0 ? worker.seconds_per_row : fallback_seconds_per_row;
+      const double seconds_per_row =
+          (worker.seconds_per_episode > 0 ? worker.seconds_per_episode : fallback_seconds_per_episode) *
+          job.episodes_per_item;
       std::optional<BatchScheduler::Batch> batch =
           job.scheduler.Next(worker.address, worker.threads, live_threads, seconds_per_row, max_rows, now);
       if (!batch) {
@@ -295,9 +324,7 @@ void RemoteEvaluator::StartCalls(const Job& job, const std::vector<std::shared_p
     if (call->with_problem) *request.mutable_problem() = spec_proto_;
     request.set_include_episodes(job.include_episodes);
     request.mutable_candidates()->Reserve(static_cast<int>(call->batch.rows.size()));
-    for (int64_t row : call->batch.rows) {
-      wire::AddCandidate(static_cast<uint64_t>(row), *job.decisions, row, job.seeds, &request);
-    }
+    for (int64_t item : call->batch.rows) job.AddItem(item, &request);
     const double encode = Seconds(Clock::now() - begin);
     {
       std::lock_guard lock(mu_);
@@ -343,7 +370,9 @@ void RemoteEvaluator::OnCallDone(const std::shared_ptr<Call>& call, const absl::
     stats_.decode_seconds += Seconds(Clock::now() - begin);
     if (outcome.ok()) {
       const int64_t used = job != nullptr ? job->scheduler.Answer(call->batch.id, std::move(results)) : 0;
-      pool_.BatchAnswered(call->address, rows, used, seconds, now);
+      int64_t episodes = 0;
+      for (const v1::Candidate& candidate : call->rpc.request.candidates()) episodes += candidate.episode_seeds_size();
+      pool_.BatchAnswered(call->address, rows, episodes, used, seconds, now);
       if (call->with_problem) pool_.SetKnowsProblem(call->address, true);
       ++stats_.batches;
       stats_.rows += rows;
@@ -426,7 +455,11 @@ absl::StatusOr<problem::BatchEvaluation> RemoteEvaluator::Evaluate(const Eigen::
 
   std::unique_lock lock(mu_);
   if (stopping_) return absl::CancelledError(stop_reason_);
-  Job job(next_job_id_++, decisions, seeds, options.include_episodes, options_.scheduler);
+  std::vector<EpisodeChunk> chunks;
+  if (seeds.size() > static_cast<size_t>(options_.max_episodes_per_candidate)) {
+    chunks = CutIntoChunks(decisions.rows(), seeds.size(), static_cast<size_t>(options_.max_episodes_per_candidate));
+  }
+  Job job(next_job_id_++, decisions, seeds, options.include_episodes, std::move(chunks), options_.scheduler);
   job_ = &job;
   // When the run began to wait for a worker (waiting_ says whether it does).
   Clock::time_point waiting_since{};
@@ -494,7 +527,12 @@ absl::StatusOr<problem::BatchEvaluation> RemoteEvaluator::Evaluate(const Eigen::
     // job_ only, which no longer points here; they may finish later.
     return failure;
   }
-  const std::vector<RowResult>& results = job.scheduler.results();
+  std::vector<RowResult> joined;
+  if (!job.chunks.empty()) {
+    joined = JoinChunks(job.chunks, job.scheduler.results(), decisions.rows(),
+                        problem::ObjectiveWeights(spec_.scaling, spec_.env));
+  }
+  const std::vector<RowResult>& results = job.chunks.empty() ? job.scheduler.results() : joined;
   for (size_t i = 0; i < results.size(); ++i) {
     if (!results[i].error.empty()) {
       return absl::InternalError(absl::StrCat("decision row ", i, ": ", results[i].error, " (evaluated by worker ",

@@ -6,7 +6,8 @@
 // (WorkerPool) pull guided batches, every call carries a deadline, a batch
 // whose call fails (error, deadline, lost connection, worker dropped) is sent
 // to others, and a straggler's batch is duplicated near the end (first answer
-// wins). Since an evaluation is a pure function of (vector, seeds), the
+// wins); a row with many seeds is cut into chunks of a few episodes. Since
+// an evaluation is a pure function of (vector, seeds), the
 // result is bit for bit what LocalEvaluator returns, whichever workers
 // answered. With no ready worker the call waits, logging why, for
 // worker_timeout_seconds at most, then fails (Unavailable) naming every
@@ -53,6 +54,11 @@ struct RemoteEvaluatorOptions {
   double probe_timeout_seconds = 2;
   // How long an Evaluate call waits while no worker is ready before it fails.
   double worker_timeout_seconds = 60;
+  // A row with more episode seeds than this (a front member's test
+  // re-evaluation: 100) is sent as chunks of at most this many seeds, each a
+  // candidate of its own (coordinator/episode_chunks.h), so the end of the
+  // call waits for one short chunk rather than one long row.
+  int max_episodes_per_candidate = 10;
   // TLS and token of the channels to workers; default: plaintext, no token.
   service::TransportSecurity security;
 };

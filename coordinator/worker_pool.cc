@@ -11,7 +11,7 @@
 namespace neuroaction::coordinator {
 namespace {
 
-constexpr double kSmoothing = 0.3;  // weight of the newest batch in seconds_per_row
+constexpr double kSmoothing = 0.3;  // weight of the newest batch in seconds_per_episode
 
 double Seconds(Clock::duration duration) { return std::chrono::duration<double>(duration).count(); }
 
@@ -216,18 +216,19 @@ void WorkerPool::BatchSent(const std::string& address, int64_t rows) {
   worker->rows_in_flight += rows;
 }
 
-void WorkerPool::BatchAnswered(const std::string& address, int64_t rows, int64_t used, double seconds,
-                               Clock::time_point now) {
+void WorkerPool::BatchAnswered(const std::string& address, int64_t rows, int64_t episodes, int64_t used,
+                               double seconds, Clock::time_point now) {
   Worker* worker = Mutable(address);
   if (worker == nullptr) return;
   --worker->batches_in_flight;
   worker->rows_in_flight -= rows;
   worker->completed += used;
   worker->consecutive_failures = 0;
-  if (rows > 0) {
-    const double per_row = seconds / static_cast<double>(rows);
-    worker->seconds_per_row =
-        worker->seconds_per_row == 0 ? per_row : (1 - kSmoothing) * worker->seconds_per_row + kSmoothing * per_row;
+  if (episodes > 0) {
+    const double per_episode = seconds / static_cast<double>(episodes);
+    worker->seconds_per_episode = worker->seconds_per_episode == 0
+                                      ? per_episode
+                                      : (1 - kSmoothing) * worker->seconds_per_episode + kSmoothing * per_episode;
   }
   if (worker->first_answer == Clock::time_point{}) worker->first_answer = now;
   worker->recent_rows.emplace_back(now, rows);

@@ -63,8 +63,10 @@ struct Worker {
   // The worker has been sent the problem (it caches it by hash).
   bool knows_problem = false;
   std::string last_error;
-  // Round-trip seconds per row, smoothed over answered batches (0: none yet).
-  double seconds_per_row = 0;
+  // Round-trip seconds per episode, smoothed over answered batches (0: none
+  // yet). Per episode, not per row: a training row has 2 episodes, a test
+  // re-evaluation's row (or chunk of one) many more.
+  double seconds_per_episode = 0;
   std::deque<std::pair<Clock::time_point, int64_t>> recent_rows;  // for evaluations_per_s
   Clock::time_point first_answer{};
   Clock::time_point last_heartbeat{};
@@ -104,8 +106,10 @@ class WorkerPool {
   bool AnyReady() const { return LiveThreads() > 0; }
 
   void BatchSent(const std::string& address, int64_t rows);
-  // `used` of the batch's `rows` rows were first answers.
-  void BatchAnswered(const std::string& address, int64_t rows, int64_t used, double seconds, Clock::time_point now);
+  // `used` of the batch's `rows` rows (of `episodes` episodes in all) were
+  // first answers.
+  void BatchAnswered(const std::string& address, int64_t rows, int64_t episodes, int64_t used, double seconds,
+                     Clock::time_point now);
   // The batch failed; the worker is marked failed (retried after a backoff)
   // unless `blameless` (we cancelled the call, or it only lacked the problem).
   void BatchFailed(const std::string& address, int64_t rows, const std::string& reason, bool blameless,

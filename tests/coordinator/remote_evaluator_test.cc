@@ -12,6 +12,7 @@
 #include <thread>
 #include <vector>
 
+#include "absl/strings/str_split.h"
 #include "gtest/gtest.h"
 #include "tests/support/ports.h"
 #include "tests/problem/evaluator_conformance.h"
@@ -210,6 +211,48 @@ TEST(RemoteEvaluatorTest, RefusesNonsenseOptions) {
   absl::StatusOr<std::unique_ptr<RemoteEvaluator>> remote = RemoteEvaluator::Create(DefaultSpec(), options);
   ASSERT_FALSE(remote.ok());
   EXPECT_NE(remote.status().message().find("batch timeout 0 s"), std::string::npos) << remote.status();
+}
+
+}  // namespace
+}  // namespace neuroaction::coordinator
+
+namespace neuroaction::coordinator {
+namespace {
+
+// A row of many seeds (a front member's test re-evaluation) goes out as
+// chunks of at most max_episodes_per_candidate seeds, spread over the
+// workers; the joined result is EvaluatePolicy's on the whole list.
+TEST(RemoteEvaluatorTest, ARowOfManySeedsIsSentAsChunks) {
+  Workers workers(2, 1);
+  const Eigen::MatrixXd batch = UniformDecisions(3, 2053, 31);
+  std::vector<uint64_t> seeds;
+  for (uint64_t seed = 0; seed < 25; ++seed) seeds.push_back(seed);
+  const std::vector<problem::PolicyEvaluation> expected = Reference(batch, seeds);
+  for (const int max_episodes : {10, 25}) {
+    RemoteEvaluatorOptions options;
+    options.max_episodes_per_candidate = max_episodes;
+    std::unique_ptr<RemoteEvaluator> remote = RemoteEvaluator::Create(DefaultSpec(), options).value();
+    for (const std::string& address : workers.addresses()) remote->AddWorker(address, WorkerOrigin::kStatic);
+    absl::StatusOr<problem::BatchEvaluation> result = remote->Evaluate(batch, seeds, {});
+    ASSERT_TRUE(result.ok()) << result.status();
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_EQ(Eigen::Vector3d(result->objectives.row(i).transpose()), expected[static_cast<size_t>(i)].objectives)
+          << "row " << i << ", at most " << max_episodes << " episodes a candidate";
+    }
+    // 25 seeds: 3 chunks (8, 8, 9) a row at 10; whole rows at 25.
+    const RemoteEvaluatorStats stats = remote->stats();
+    EXPECT_GE(stats.rows, max_episodes == 10 ? 9 : 3) << "candidates answered (duplicates of late batches count too)";
+    EXPECT_LE(stats.rows, max_episodes == 10 ? 18 : 6);
+    for (const std::string& by : result->evaluated_by) {
+      for (const std::string& address : std::vector<std::string>(absl::StrSplit(by, ','))) {
+        EXPECT_TRUE(address == workers.addresses()[0] || address == workers.addresses()[1]) << by;
+      }
+    }
+  }
+  RemoteEvaluatorOptions none;
+  none.max_episodes_per_candidate = 0;
+  EXPECT_NE(RemoteEvaluator::Create(DefaultSpec(), none).status().message().find("max episodes per candidate 0"),
+            std::string::npos);
 }
 
 }  // namespace

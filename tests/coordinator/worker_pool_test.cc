@@ -45,9 +45,9 @@ TEST(WorkerPoolTest, InFlightIsCappedByTheQueueDepthAndCounted) {
   EXPECT_EQ(StateOf(pool, "a:1"), "busy");
   pool.BatchSent("a:1", 3);
   EXPECT_TRUE(pool.WithFreeSlots().empty());
-  pool.BatchAnswered("a:1", 5, 4, 0.5, kStart + seconds(1));
+  pool.BatchAnswered("a:1", 5, 10, 4, 0.5, kStart + seconds(1));
   ASSERT_EQ(pool.WithFreeSlots().size(), 1u);
-  EXPECT_DOUBLE_EQ(pool.Find("a:1")->seconds_per_row, 0.1);
+  EXPECT_DOUBLE_EQ(pool.Find("a:1")->seconds_per_episode, 0.05);
   const std::vector<v1::WorkerStatus> status = pool.Status(kStart + seconds(2));
   ASSERT_EQ(status.size(), 1u);
   EXPECT_EQ(status[0].address(), "a:1");

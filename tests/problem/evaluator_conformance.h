@@ -83,6 +83,31 @@ TYPED_TEST_P(EvaluatorConformanceTest, EpisodesWhenAskedEqualEvaluatePolicysInSe
   }
 }
 
+// A front member's test re-evaluation: many seeds per row (an evaluator may
+// cut them into chunks, as the remote one does above 10); objectives and
+// episodes are still EvaluatePolicy's on the whole seed list, bit for bit.
+TYPED_TEST_P(EvaluatorConformanceTest, ManySeedsPerRowGiveEvaluatePolicysValues) {
+  std::unique_ptr<Evaluator> evaluator = this->MakeEvaluator();
+  ASSERT_NE(evaluator, nullptr);
+  const Eigen::MatrixXd batch = UniformDecisions(3, 2053, 23);
+  std::vector<uint64_t> seeds;
+  for (uint64_t seed = 100; seed < 123; ++seed) seeds.push_back(seed * 7919 % 1000);
+  for (const bool include_episodes : {false, true}) {
+    BatchOptions options;
+    options.include_episodes = include_episodes;
+    absl::StatusOr<BatchEvaluation> result = evaluator->Evaluate(batch, seeds, options);
+    ASSERT_TRUE(result.ok()) << result.status();
+    ASSERT_EQ(result->episodes.size(), include_episodes ? 3u : 0u);
+    for (int i = 0; i < 3; ++i) {
+      const PolicyEvaluation expected = this->Reference(batch, i, seeds);
+      EXPECT_EQ(Eigen::Vector3d(result->objectives.row(i).transpose()), expected.objectives) << "row " << i;
+      if (include_episodes) {
+        EXPECT_EQ(result->episodes[static_cast<size_t>(i)], expected.episodes) << "row " << i;
+      }
+    }
+  }
+}
+
 TYPED_TEST_P(EvaluatorConformanceTest, RowsAreNotMixedUp) {
   // Different policies on the same seeds almost never tie in all three
   // objectives, so reversing the batch must reverse the results exactly.
@@ -142,7 +167,8 @@ TYPED_TEST_P(EvaluatorConformanceTest, ReportsTheProblemItEvaluates) {
 }
 
 REGISTER_TYPED_TEST_SUITE_P(EvaluatorConformanceTest, EveryRowEqualsEvaluatePolicyBitForBitInInputOrder,
-                            EpisodesWhenAskedEqualEvaluatePolicysInSeedOrder, RowsAreNotMixedUp,
+                            EpisodesWhenAskedEqualEvaluatePolicysInSeedOrder, ManySeedsPerRowGiveEvaluatePolicysValues,
+                            RowsAreNotMixedUp,
                             EmptyBatchGivesAnEmptyResult, ErrorsAreInvalidArgumentAndNameTheFirstBadRow,
                             ReportsTheProblemItEvaluates);
 
