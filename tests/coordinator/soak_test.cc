@@ -3,8 +3,9 @@
 // a fault injector, on a seeded schedule, hits one worker at a time: kills it
 // (SIGKILL, restarted after a pause), restarts it (SIGTERM, a graceful exit,
 // started again), freezes it (SIGSTOP, SIGCONT after a pause, often longer
-// than the batch deadline) and, with the workers on other "hosts" (network
-// namespaces), cuts it off (link down, up after a pause). Every run must end
+// than the batch deadline), freezes all three at once (a blackout: the run
+// waits for workers) and, with the workers on other "hosts" (network
+// namespaces), cuts one off (link down, up after a pause). Every run must end
 // with the files of its embedded twin (the same suite on local threads),
 // every generation must hold each of its candidates exactly once in
 // run.sqlite, and the suite process's memory (VmRSS) must stay flat from the
@@ -54,8 +55,8 @@ constexpr int kWorkers = 3;
 // A frozen or cut-off worker's batch is re-sent after this many seconds.
 constexpr char kBatchTimeout[] = "1";
 
-enum Fault { kKill, kRestart, kFreeze, kCut, kFaultKinds };
-constexpr std::array<const char*, kFaultKinds> kFaultNames = {"kill", "restart", "freeze", "cut"};
+enum Fault { kKill, kRestart, kFreeze, kBlackout, kCut, kFaultKinds };
+constexpr std::array<const char*, kFaultKinds> kFaultNames = {"kill", "restart", "freeze", "blackout", "cut"};
 
 int EnvInt(const char* name, int fallback) {
   const char* value = std::getenv(name);
@@ -143,7 +144,7 @@ class SoakTest : public neuroaction::testing::BinaryTest {
     while (!stop && Clock::now() < until) std::this_thread::sleep_for(milliseconds(10));
   }
 
-  // Hits one worker at a time until `stop`: the kinds in `kinds` in seeded
+  // Hits one worker at a time (or all, a blackout) until `stop`: the kinds in `kinds` in seeded
   // shuffled rounds (so every kind comes up), on a seeded worker, held for
   // 0.2-2 s, then 0.05-0.5 s of peace. Counts what it did in faults_.
   void InjectFaults(const std::vector<Fault>& kinds, uint64_t seed, const std::atomic<bool>& stop) {
@@ -181,6 +182,11 @@ class SoakTest : public neuroaction::testing::BinaryTest {
           worker.process->Signal(SIGSTOP);
           Pause(held, stop);
           worker.process->Signal(SIGCONT);
+          break;
+        case kBlackout:
+          for (Worker& each : workers_) each.process->Signal(SIGSTOP);
+          Pause(held, stop);
+          for (Worker& each : workers_) each.process->Signal(SIGCONT);
           break;
         case kCut: {
           const int host = static_cast<int>(&worker - workers_.data()) + 1;
@@ -304,13 +310,13 @@ class SoakTest : public neuroaction::testing::BinaryTest {
 
 TEST_F(SoakTest, RunsOnLoopbackWorkersKilledRestartedAndFrozenEndAsTheirEmbeddedTwins) {
   MakeLoopbackWorkers();
-  Soak({kKill, kRestart, kFreeze});
+  Soak({kKill, kRestart, kFreeze, kBlackout});
 }
 
 TEST_F(SoakTest, RunsOnWorkersOnOtherHostsAlsoCutOffEndAsTheirEmbeddedTwins) {
   MakeNamespaceWorkers();
   if (IsSkipped()) return;
-  Soak({kKill, kRestart, kFreeze, kCut});
+  Soak({kKill, kRestart, kFreeze, kBlackout, kCut});
 }
 
 }  // namespace
