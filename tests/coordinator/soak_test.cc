@@ -13,7 +13,7 @@
 //
 // The ctest size is about a minute per test. The longer soak of
 // docs/benchmarks.md is the same code with NEUROACTION_SOAK_RUNS (runs per
-// test, default 32) and NEUROACTION_SOAK_SEED (the schedule's and suite's
+// test, default 24) and NEUROACTION_SOAK_SEED (the schedule's and suite's
 // seed, default 1) set; NEUROACTION_SOAK_LOG=FILE keeps the suite's log.
 #include <signal.h>
 
@@ -207,14 +207,16 @@ class SoakTest : public neuroaction::testing::BinaryTest {
   // The soak: the suite embedded, then on the workers under `kinds` of
   // faults, compared run by run; figures on stdout (and as test properties).
   void Soak(const std::vector<Fault>& kinds) {
-    const int runs = std::max(4, EnvInt("NEUROACTION_SOAK_RUNS", 32));
+    const int runs = std::max(4, EnvInt("NEUROACTION_SOAK_RUNS", 24));
     const int seed = EnvInt("NEUROACTION_SOAK_SEED", 1);
     // 8 generations of 10 (a third of a second on one core): faults land
-    // mid-generation as often as between runs.
+    // mid-generation as often as between runs. 13 test seeds: each front
+    // member's test re-evaluation goes out as two chunks (of 7 and 6 seeds,
+    // coordinator/episode_chunks.h) that faults may part.
     const std::string suite =
         Write("soak.json", R"({"name": "soak", "seed": )" + std::to_string(seed * 1000) + R"(, "runs": )" +
                                std::to_string(runs / 2) + R"(, "algorithms": ["nsga2", "moead"],
-          "experiment": {"population": 10, "evaluations": 80, "test_seeds": 3}})");
+          "experiment": {"population": 10, "evaluations": 80, "test_seeds": 13}})");
     const CommandResult embedded =
         RunTool("experiment --suite " + suite + " --out " + Path("embedded") + " --local-workers 2");
     ASSERT_EQ(embedded.exit_code, 0) << embedded.err;
