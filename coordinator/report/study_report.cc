@@ -103,7 +103,9 @@ absl::Status WriteStudyReport(const std::string& directory, const std::string& c
   if (!compare_with.empty()) {
     spdlog::info("report: reading the runs of {} to compare with", compare_with);
     absl::StatusOr<Study> compared = LoadStudy(compare_with);
-    if (!compared.ok()) return compared.status();
+    if (!compared.ok()) {
+      return absl::Status(compared.status().code(), absl::StrCat("--compare-with: ", compared.status().message()));
+    }
     absl::StatusOr<BudgetComparison> comparison = CompareBudgets(*study, *compared);
     if (!comparison.ok()) return comparison.status();
     budget = *std::move(comparison);

@@ -414,6 +414,14 @@ TEST_F(ReportCliTest, BudgetComparisonRefusesAnotherProblemAndWritesNothing) {
     return absl::StrCat("problem ", hash, " but ", smoke_run.string(), " has ", smoke_hash,
                         " (the env, policy architecture, objective scaling or action mode differ)");
   });
+  const fs::path absent = StudyRoot() / "absent";
+  const CommandResult missing =
+      RunCommand(Tool("report " + LargerStudy().string() + " --compare-with " + absent.string()));
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("neuroaction report: --compare-with: study directory '" + absent.string() +
+                             "' does not exist\n"),
+            std::string::npos)
+      << missing.err;
   const std::vector<uint64_t> smoke_seeds = StoredProblem(smoke_run).test_seeds;
   ASSERT_EQ(smoke_seeds.size(), kTestSeeds);
   ExpectRefused("other-test-seeds", "/test_seeds", 5, [&](const fs::path& run) {
