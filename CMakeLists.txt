@@ -20,6 +20,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
+option(NEUROACTION_TSAN "Build with ThreadSanitizer (the concurrent tests, tests/tsan/run.sh)" OFF)
 option(NEUROACTION_FUZZ "Build tests/fuzz as libFuzzer targets (clang), everything with ASan and UBSan" OFF)
 
 if(NEUROACTION_FUZZ)
@@ -36,6 +37,14 @@ endif()
 if(NEUROACTION_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(NEUROACTION_TSAN)
+  if(NEUROACTION_SANITIZE OR NEUROACTION_FUZZ)
+    message(FATAL_ERROR "NEUROACTION_TSAN cannot be combined with NEUROACTION_SANITIZE or NEUROACTION_FUZZ (ThreadSanitizer excludes AddressSanitizer)")
+  endif()
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 # Bit-exactness with highway-env (float64 Python, evaluated left to right)
@@ -62,6 +71,12 @@ function(neuroaction_strict target)
     # (std::regex, std::function) once the sanitizers instrument the code; it
     # stays a warning there and an error in the normal build.
     target_compile_options(${target} PRIVATE -Wno-error=maybe-uninitialized)
+  endif()
+  if(NEUROACTION_TSAN AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # GCC warns that TSan does not model std::atomic_thread_fence, which
+    # abseil's flag reads use (absl/flags/internal/sequence_lock.h): theirs,
+    # read once on the main thread; a warning, not an error.
+    target_compile_options(${target} PRIVATE -Wno-error=tsan)
   endif()
 endfunction()
 

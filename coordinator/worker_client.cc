@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "absl/strings/str_cat.h"
+#include "common/service/call_handoff.h"
 #include "common/service/status_conversion.h"
 #include "common/wire/request_validation.h"
 #include "grpcpp/grpcpp.h"
@@ -45,8 +46,12 @@ WorkerClient::~WorkerClient() = default;
 
 void WorkerClient::Evaluate(EvaluateRpc& rpc, double timeout_seconds, std::function<void(absl::Status)> done) {
   rpc.context_->set_deadline(Deadline(timeout_seconds));
+  service::CallStarting(&rpc);
   stub_->async()->Evaluate(rpc.context_.get(), &rpc.request, &rpc.response,
-                           [done = std::move(done)](grpc::Status status) { done(service::FromGrpcStatus(status)); });
+                           [&rpc, done = std::move(done)](grpc::Status status) {
+                             service::CallbackRunning(&rpc);
+                             done(service::FromGrpcStatus(status));
+                           });
 }
 
 void WorkerClient::GetInfo(double timeout_seconds, std::function<void(absl::StatusOr<v1::WorkerInfo>)> done) {
@@ -58,8 +63,10 @@ void WorkerClient::GetInfo(double timeout_seconds, std::function<void(absl::Stat
   auto probe = std::make_shared<Probe>();
   Probe* call = probe.get();
   call->context.set_deadline(Deadline(timeout_seconds));
+  service::CallStarting(call);
   stub_->async()->GetInfo(&call->context, &call->request, &call->response,
                           [probe = std::move(probe), done = std::move(done)](grpc::Status status) mutable {
+                            service::CallbackRunning(probe.get());
                             absl::StatusOr<v1::WorkerInfo> info = probe->response;
                             if (!status.ok()) info = service::FromGrpcStatus(status);
                             // The context holds a reference to the channel; it goes

@@ -4,7 +4,9 @@
 #   bash deploy/test.sh --sanitize   # ASan + UBSan build in build-sanitize/
 # The normal run ends with the bounded fuzz stage (tests/fuzz/run.sh, clang in build-fuzz/;
 # its cold build is the expensive part, docs/benchmarks.md "Fuzzing");
-# NEUROACTION_SKIP_FUZZ=1 leaves it out.
+# NEUROACTION_SKIP_FUZZ=1 leaves it out. Before it, the ThreadSanitizer stage
+# (tests/tsan/run.sh: the concurrent tests, gcc -fsanitize=thread in build-tsan/;
+# docs/benchmarks.md "ThreadSanitizer"); NEUROACTION_SKIP_TSAN=1 leaves it out.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -19,6 +21,9 @@ bash deploy/install-deps.sh
 cmake -S . -B "$build_dir" "${cmake_args[@]}"
 cmake --build "$build_dir" -j"$(nproc)"
 ctest --test-dir "$build_dir" --output-on-failure -j"$(nproc)" --timeout 900
+if [ "${1:-}" != "--sanitize" ] && [ "${NEUROACTION_SKIP_TSAN:-0}" != 1 ]; then
+  bash tests/tsan/run.sh
+fi
 if [ "${1:-}" != "--sanitize" ] && [ "${NEUROACTION_SKIP_FUZZ:-0}" != 1 ]; then
   bash tests/fuzz/run.sh
 fi

@@ -43,7 +43,7 @@ endif()
 # -flto-partition).
 include(CheckIPOSupported)
 check_ipo_supported(RESULT neuroaction_highway_ipo OUTPUT neuroaction_highway_ipo_error LANGUAGES CXX)
-if(neuroaction_highway_ipo AND NOT NEUROACTION_SANITIZE AND NOT NEUROACTION_FUZZ)
+if(neuroaction_highway_ipo AND NOT NEUROACTION_SANITIZE AND NOT NEUROACTION_FUZZ AND NOT NEUROACTION_TSAN)
   set_property(TARGET neuroaction_highway PROPERTY INTERPROCEDURAL_OPTIMIZATION TRUE)
   target_link_options(neuroaction_highway INTERFACE -flto-partition=one)
 endif()

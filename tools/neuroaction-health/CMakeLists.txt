@@ -5,7 +5,7 @@ neuroaction_strict(neuroaction_health_check)
 target_include_directories(neuroaction_health_check PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(neuroaction_health_check
   PUBLIC neuroaction_transport_security absl::status absl::statusor absl::strings absl::time
-  PRIVATE absl::synchronization gRPC::grpc++ protobuf::libprotobuf)
+  PRIVATE gRPC::grpc++ protobuf::libprotobuf)
 
 add_executable(neuroaction-health main.cc)
 neuroaction_strict(neuroaction-health)

@@ -1,13 +1,15 @@
 #include "tools/neuroaction-health/health_check.h"
 
 #include <chrono>
+#include <condition_variable>
+#include <mutex>
 #include <string>
 #include <vector>
 
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
-#include "absl/synchronization/notification.h"
 #include "google/protobuf/unknown_field_set.h"
+#include "common/service/call_handoff.h"
 #include "grpcpp/generic/generic_stub.h"
 #include "grpcpp/support/byte_buffer.h"
 
@@ -69,13 +71,22 @@ absl::StatusOr<ServingStatus> CheckHealth(const std::string& address, const std:
   const grpc::ByteBuffer request = RequestBytes(service);
   grpc::ByteBuffer response;
   grpc::Status status;
-  absl::Notification done;
+  // std::mutex rather than absl::Notification: Debian's abseil is not built
+  // with ThreadSanitizer, which then cannot see the hand-over (tests/tsan).
+  std::mutex mutex;
+  std::condition_variable answered;
+  bool done = false;
+  service::CallStarting(&context);
   stub.UnaryCall(&context, "/grpc.health.v1.Health/Check", grpc::StubOptions(), &request, &response,
                  [&](grpc::Status result) {
+                   service::CallbackRunning(&context);
+                   std::lock_guard<std::mutex> lock(mutex);
                    status = std::move(result);
-                   done.Notify();
+                   done = true;
+                   answered.notify_one();  // under the lock: the waiter may return and destroy it
                  });
-  done.WaitForNotification();
+  std::unique_lock<std::mutex> lock(mutex);
+  answered.wait(lock, [&] { return done; });
   if (!status.ok()) {
     return absl::Status(static_cast<absl::StatusCode>(status.error_code()),
                         absl::StrCat(address, ": ", status.error_message()));
