@@ -39,7 +39,10 @@ function(neuroaction_test name)
     list(APPEND properties RESOURCE_LOCK ${T_RESOURCE_LOCK})
   endif()
   if(NEUROACTION_SANITIZE)
-    list(APPEND properties ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_FUNCTION_LIST_DIR}/lsan.supp")
+    # print_suppressions=0: the summary of matched suppressions would end up in
+    # the stderr that tests compare exactly.
+    list(APPEND properties ENVIRONMENT
+      "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_FUNCTION_LIST_DIR}/lsan.supp:print_suppressions=0")
   endif()
   if(name IN_LIST NEUROACTION_TSAN_TESTS)
     list(APPEND properties LABELS tsan)
