@@ -26,6 +26,12 @@ class ContainerTest : public neuroaction::testing::BinaryTest {
   void SetUp() override {
     BinaryTest::SetUp();
     if (::geteuid() != 0) GTEST_SKIP() << "the offline base image (debootstrap) and rootful podman need root";
+#ifdef __SANITIZE_ADDRESS__
+    // The image's slim runtime stage has the runtime libraries of a normal
+    // build, not libasan/libubsan: sanitizer binaries cannot start in it.
+    GTEST_SKIP() << "the image copies this build's binaries, and ASan/UBSan binaries need libasan, which the slim "
+                    "runtime image does not have (run the container tests in a normal build)";
+#endif
     for (const char* tool : {"podman", "podman-compose", "debootstrap", "runc", "strip"}) {
       if (RunShell(std::string("command -v ") + tool).exit_code != 0) {
         GTEST_SKIP() << tool << " is not installed (deploy/install-deps.sh installs the container tools)";
