@@ -16,15 +16,18 @@ BatchScheduler::BatchScheduler(int64_t rows, int episodes_per_row, const Schedul
   for (int64_t row = 0; row < rows; ++row) pending_.insert(pending_.end(), row);
 }
 
+int64_t BatchScheduler::MinimumRows(int threads) const {
+  return (static_cast<int64_t>(options_.min_episodes_per_thread) * std::max(1, threads) + episodes_per_row_ - 1) /
+         episodes_per_row_;
+}
+
 int BatchScheduler::BatchSize(int threads, int live_threads, int max_rows) const {
   threads = std::max(1, threads);
   live_threads = std::max(threads, live_threads);
   const double pending = static_cast<double>(pending_.size());
   const int64_t share =
       static_cast<int64_t>(std::ceil(pending * threads / (options_.guided_factor * live_threads)));
-  const int64_t floor = (static_cast<int64_t>(options_.min_episodes_per_thread) * threads + episodes_per_row_ - 1) /
-                        episodes_per_row_;
-  int64_t size = std::max({share, floor, int64_t{1}});
+  int64_t size = std::max({share, MinimumRows(threads), int64_t{1}});
   size = std::min({size, static_cast<int64_t>(pending_.size()), static_cast<int64_t>(options_.max_batch_rows),
                    static_cast<int64_t>(std::max(1, max_rows))});
   return static_cast<int>(size);
@@ -35,7 +38,24 @@ std::optional<BatchScheduler::Batch> BatchScheduler::Next(const std::string& wor
                                                           Clock::time_point now) {
   if (done()) return std::nullopt;
   if (pending_.empty()) return Duplicate(worker, seconds_per_row, max_rows, now);
-  const int size = BatchSize(threads, live_threads, max_rows);
+  int size = BatchSize(threads, live_threads, max_rows);
+  const int64_t in_flight = rows_in_flight_on(worker);
+  if (in_flight >= std::max(1, threads)) {
+    // Every thread of the worker has a row already, so this batch would wait
+    // there. That hides the round trip while work is plentiful, but near the
+    // end of the job it strands rows on a busy worker while another runs
+    // dry: leave a row pending for each thread of the other workers.
+    const int64_t spare = static_cast<int64_t>(pending_.size()) - std::max(0, live_threads - threads);
+    if (spare <= 0) return std::nullopt;
+    size = static_cast<int>(std::min<int64_t>(size, spare));
+  } else if (!served_.contains(worker)) {
+    // The worker's first batch of the job: rows for its free threads only,
+    // so that it starts once a few vectors have arrived, not after the
+    // transfer of its whole guided share; that share follows at once, queued
+    // behind.
+    size = static_cast<int>(std::min<int64_t>(size, std::max<int64_t>(MinimumRows(threads), threads - in_flight)));
+  }
+  served_.insert(worker);
   std::vector<int64_t> rows;
   rows.reserve(static_cast<size_t>(size));
   while (static_cast<int>(rows.size()) < size) {

@@ -5,7 +5,13 @@
 // worker simply comes back more often. Batch sizes are guided: a worker gets
 // its share of the still-pending rows in proportion to its threads, divided
 // by guided_factor, so batches start large (few round trips) and shrink
-// towards the end of the generation (the workers finish together). A failed
+// towards the end of the generation (the workers finish together). Two
+// exceptions: a worker's first batch of a job only fills its threads, so it
+// starts as soon as a few vectors have arrived rather than after its whole
+// share has crossed the wire (the share follows, queued behind); and a worker
+// whose threads all have a row already gets a batch to queue only while a
+// row stays pending for every thread of the others, so that the last rows of
+// a generation do not wait behind a busy worker while another one idles. A failed
 // batch's rows go back to the pending set, ahead of rows never sent. Once
 // nothing is pending, a batch that is overdue (straggler_factor times its
 // expected time) is duplicated to a worker with a free slot; the first
@@ -107,6 +113,8 @@ class BatchScheduler {
     std::optional<Clock::time_point> overdue_at;
   };
 
+  // Rows that give each of `threads` threads min_episodes_per_thread episodes.
+  int64_t MinimumRows(int threads) const;
   int BatchSize(int threads, int live_threads, int max_rows) const;
   std::optional<Batch> Duplicate(const std::string& worker, double seconds_per_row, int max_rows,
                                  Clock::time_point now);
@@ -125,6 +133,7 @@ class BatchScheduler {
   int64_t done_rows_ = 0;
   std::vector<RowResult> results_;
   std::map<uint64_t, InFlight> batches_;
+  std::set<std::string> served_;  // workers given a batch of this job
   uint64_t next_id_ = 1;
 };
 

@@ -38,7 +38,9 @@ TEST(BatchSchedulerTest, OneWorkersBatchesShrinkTowardsTheEndAndCoverEveryRowOnc
     for (int64_t row : batch->rows) ++seen[static_cast<size_t>(row)];
     EXPECT_EQ(scheduler.Answer(batch->id, ResultsFor(*batch, "a")), static_cast<int64_t>(batch->rows.size()));
   }
-  EXPECT_EQ(sizes, (std::vector<size_t>{25, 13, 6, 3, 2, 1}));
+  // The first batch fills the worker's 2 threads, so that it starts after a
+  // short transfer; then guided shares of what is pending (48 x 2 / (2 x 2)).
+  EXPECT_EQ(sizes, (std::vector<size_t>{2, 24, 12, 6, 3, 2, 1}));
   EXPECT_EQ(seen, std::vector<int>(50, 1));
   for (int64_t row = 0; row < 50; ++row) {
     EXPECT_EQ(scheduler.results()[static_cast<size_t>(row)].objectives(0), static_cast<double>(row));
@@ -48,18 +50,51 @@ TEST(BatchSchedulerTest, OneWorkersBatchesShrinkTowardsTheEndAndCoverEveryRowOnc
 TEST(BatchSchedulerTest, BatchesAreInProportionToThreadsAndFillEachThread) {
   SchedulerOptions options;
   options.min_episodes_per_thread = 2;
-  BatchScheduler scheduler(100, 1, options);
-  // A 4-thread worker among 8 live threads gets 100 * 4 / (2 * 8) = 25 rows.
+  BatchScheduler scheduler(110, 1, options);
+  // First batches fill each worker's threads with 2 episodes a thread.
+  const BatchScheduler::Batch big = *scheduler.Next("big", 4, 8, 0, 1000, kStart);
+  const BatchScheduler::Batch small = *scheduler.Next("small", 1, 8, 0, 1000, kStart);
+  EXPECT_EQ(big.rows.size(), 8u);
+  EXPECT_EQ(small.rows.size(), 2u);
+  scheduler.Answer(big.id, ResultsFor(big, "big"));
+  scheduler.Answer(small.id, ResultsFor(small, "small"));
+  // Then a 4-thread worker among 8 live threads gets 100 * 4 / (2 * 8) = 25 rows.
   EXPECT_EQ(scheduler.Next("big", 4, 8, 0, 1000, kStart)->rows.size(), 25u);
   // A 1-thread worker gets ceil(75 / 16) = 5.
   EXPECT_EQ(scheduler.Next("small", 1, 8, 0, 1000, kStart)->rows.size(), 5u);
   // Never fewer rows than give each thread 2 episodes, while rows last.
   BatchScheduler few(10, 1, options);
-  EXPECT_EQ(few.Next("big", 4, 400, 0, 1000, kStart)->rows.size(), 8u);
+  const BatchScheduler::Batch first = *few.Next("big", 4, 400, 0, 1000, kStart);
+  EXPECT_EQ(first.rows.size(), 8u);
+  few.Answer(first.id, ResultsFor(first, "big"));
   EXPECT_EQ(few.Next("big", 4, 400, 0, 1000, kStart)->rows.size(), 2u);
   // The caller's cap (message size) wins.
   BatchScheduler capped(100, 1, options);
   EXPECT_EQ(capped.Next("big", 4, 4, 0, 7, kStart)->rows.size(), 7u);
+}
+
+TEST(BatchSchedulerTest, ABusyWorkerIsNotQueuedTheRowsAnIdleOneWillNeed) {
+  // 2 workers of 1 thread, 4 rows of 2 episodes: each starts on one row.
+  BatchScheduler scheduler(4, 2, SchedulerOptions{});
+  const BatchScheduler::Batch a1 = *scheduler.Next("a", 1, 2, 0, 1000, kStart);
+  const BatchScheduler::Batch b1 = *scheduler.Next("b", 1, 2, 0, 1000, kStart);
+  EXPECT_EQ(a1.rows.size(), 1u);
+  EXPECT_EQ(b1.rows.size(), 1u);
+  // Queued behind a's running row, a row waits; one stays pending for b's thread.
+  const BatchScheduler::Batch a2 = *scheduler.Next("a", 1, 2, 0, 1000, kStart);
+  EXPECT_EQ(a2.rows.size(), 1u);
+  EXPECT_FALSE(scheduler.Next("b", 1, 2, 0, 1000, kStart).has_value())
+      << "queueing the last row behind b's running one would strand it there if a finishes first";
+  EXPECT_EQ(scheduler.pending_rows(), 1);
+  // The last row goes to the first thread that is free.
+  scheduler.Answer(a1.id, ResultsFor(a1, "a"));
+  EXPECT_FALSE(scheduler.Next("a", 1, 2, 0, 1000, kStart).has_value()) << "a runs its queued row now";
+  scheduler.Answer(b1.id, ResultsFor(b1, "b"));
+  EXPECT_EQ(scheduler.Next("b", 1, 2, 0, 1000, kStart)->rows.size(), 1u) << "b's thread is free";
+  // A worker alone is always queued work: nobody else could take it.
+  BatchScheduler alone(4, 2, SchedulerOptions{});
+  EXPECT_EQ(alone.Next("a", 1, 1, 0, 1000, kStart)->rows.size(), 1u);
+  EXPECT_EQ(alone.Next("a", 1, 1, 0, 1000, kStart)->rows.size(), 2u);
 }
 
 TEST(BatchSchedulerTest, AFailedBatchsRowsAreSentAgainFirst) {
