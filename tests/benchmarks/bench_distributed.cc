@@ -138,10 +138,33 @@ class WorkerProcesses {
 
 struct Measurement {
   double wall = 0;
+  double evaluate_wall = 0;  // inside Evaluate calls; the rest is the loop's own work
   double coordinator_cpu = 0;
   double worker_cpu = 0;
   coordinator::RemoteEvaluatorStats stats;
   coordinator::ExperimentResult result;
+};
+
+// Forwards to another evaluator and adds up the wall time spent inside its
+// Evaluate calls, so that a configuration's wall time splits into evaluating
+// (where embedded and distributed differ) and the generation loop's own work
+// (the same in both).
+class TimedEvaluator : public problem::Evaluator {
+ public:
+  explicit TimedEvaluator(problem::Evaluator& inner) : inner_(inner) {}
+  const problem::ProblemSpec& spec() const override { return inner_.spec(); }
+  absl::StatusOr<problem::BatchEvaluation> Evaluate(const Eigen::MatrixXd& decisions, std::span<const uint64_t> seeds,
+                                                    const problem::BatchOptions& options) override {
+    const double start = Now();
+    absl::StatusOr<problem::BatchEvaluation> result = inner_.Evaluate(decisions, seeds, options);
+    seconds_ += Now() - start;
+    return result;
+  }
+  double seconds() const { return seconds_; }
+
+ private:
+  problem::Evaluator& inner_;
+  double seconds_ = 0;
 };
 
 bool SameFront(const coordinator::ExperimentResult& a, const coordinator::ExperimentResult& b) {
@@ -185,7 +208,7 @@ class Configuration {
   int total_threads() const { return workers_ == 0 ? threads_ : workers_ * threads_; }
 
   Measurement Run() {
-    problem::Evaluator& evaluator = remote_ ? static_cast<problem::Evaluator&>(*remote_) : *evaluator_;
+    TimedEvaluator evaluator(remote_ ? static_cast<problem::Evaluator&>(*remote_) : *evaluator_);
     const coordinator::RemoteEvaluatorStats before = remote_ ? remote_->stats() : coordinator::RemoteEvaluatorStats{};
     const double worker_cpu = processes_ ? processes_->CpuSeconds() : 0;
     const double cpu = ProcessCpuSeconds();
@@ -193,6 +216,7 @@ class Configuration {
     absl::StatusOr<coordinator::ExperimentResult> result = coordinator::RunExperiment(settings_, evaluator);
     Measurement m;
     m.wall = Now() - start;
+    m.evaluate_wall = evaluator.seconds();
     m.coordinator_cpu = ProcessCpuSeconds() - cpu;
     m.worker_cpu = processes_ ? processes_->CpuSeconds() - worker_cpu : 0;
     if (!result.ok()) {
@@ -253,8 +277,29 @@ void Compare(const std::string& title, std::vector<std::unique_ptr<Configuration
     const double wall = Median(walls);
     const Measurement& m = runs[c][0];
     const bool same = SameFront(m.result, runs[0][0].result);
-    std::printf("  %-24s wall %7.3f s (runs: %s)  ratio %.3f  front %s", configurations[c]->name().c_str(), wall,
-                list.c_str(), wall / reference, same ? "same" : "DIFFERENT");
+    std::vector<double> evaluate_walls;
+    std::vector<double> loop_walls;
+    std::vector<double> cpus;
+    for (const Measurement& run : runs[c]) {
+      evaluate_walls.push_back(run.evaluate_wall);
+      loop_walls.push_back(run.wall - run.evaluate_wall);
+      cpus.push_back(run.coordinator_cpu + run.worker_cpu);
+    }
+    // Two steadier views on a shared machine: the median of the ratios of
+    // runs made back to back (repetition r of this configuration against
+    // repetition r of the first), and the ratio of the fastest runs (load
+    // only ever slows a run down).
+    std::vector<double> pair_ratios;
+    for (size_t r = 0; r < runs[c].size(); ++r) pair_ratios.push_back(runs[c][r].wall / runs[0][r].wall);
+    const double fastest = *std::min_element(walls.begin(), walls.end());
+    const double fastest_reference = *std::min_element(first_walls.begin(), first_walls.end());
+    std::printf("  %-24s wall %7.3f s (runs: %s)  ratio %.3f (of pairs %.3f, of fastest %.3f)  front %s",
+                configurations[c]->name().c_str(), wall, list.c_str(), wall / reference, Median(pair_ratios),
+                fastest / fastest_reference, same ? "same" : "DIFFERENT");
+    // Medians over the runs: the time inside Evaluate and outside it (the
+    // loop's own work), and the CPU of every process of the configuration.
+    std::printf("\n  %-24s evaluating %.3f s, loop %.3f s; CPU %.3f s (coordinator + workers)", "",
+                Median(evaluate_walls), Median(loop_walls), Median(cpus));
     if (configurations[c]->remote()) {
       const double batches = static_cast<double>(std::max<int64_t>(1, m.stats.batches));
       const double rows = static_cast<double>(std::max<int64_t>(1, m.stats.rows));
