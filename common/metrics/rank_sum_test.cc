@@ -29,24 +29,32 @@ absl::Status ValidateSample(std::span<const double> sample, const char* name) {
 // statistic, from counts(m, n, u) = counts(m - 1, n, u - n) + counts(m, n - 1, u)
 // (the largest pooled value belongs to a or to b). Only additions, so
 // counts stay exact while they fit in a double's 53 bits.
+// One buffer per j, allocated once at its final size (m j + 1) and updated
+// in place from counts(i - 1, j, .) to counts(i, j, .): a fresh vector per
+// (i, j) allocated sum i j doubles, 12 MB for m = n = 49 (70 ms per test
+// under ASan, most of it allocating).
 std::vector<double> MannWhitneyCounts(int m, int n) {
-  // row[j] holds counts(i, j, .) for the current i.
-  std::vector<std::vector<double>> row(static_cast<size_t>(n) + 1);
-  for (int j = 0; j <= n; ++j) row[static_cast<size_t>(j)] = {1.0};  // i = 0
-  for (int i = 1; i <= m; ++i) {
-    std::vector<std::vector<double>> next(static_cast<size_t>(n) + 1);
-    next[0] = {1.0};  // j = 0
-    for (int j = 1; j <= n; ++j) {
-      std::vector<double> counts(static_cast<size_t>(i * j) + 1, 0.0);
-      const std::vector<double>& a_is_largest = row[static_cast<size_t>(j)];  // counts(i - 1, j, .)
-      for (size_t u = 0; u < a_is_largest.size(); ++u) counts[u + static_cast<size_t>(j)] += a_is_largest[u];
-      const std::vector<double>& b_is_largest = next[static_cast<size_t>(j) - 1];  // counts(i, j - 1, .)
-      for (size_t u = 0; u < b_is_largest.size(); ++u) counts[u] += b_is_largest[u];
-      next[static_cast<size_t>(j)] = std::move(counts);
-    }
-    row = std::move(next);
+  std::vector<std::vector<double>> counts(static_cast<size_t>(n) + 1);  // counts[j]: counts(i, j, .)
+  for (int j = 0; j <= n; ++j) {
+    counts[static_cast<size_t>(j)].reserve(static_cast<size_t>(m) * static_cast<size_t>(j) + 1);
+    counts[static_cast<size_t>(j)] = {1.0};  // i = 0
   }
-  return row[static_cast<size_t>(n)];
+  for (int i = 1; i <= m; ++i) {
+    // counts[0] stays counts(i, 0, .) = {1}; j ascending, so counts[j - 1]
+    // already holds row i when row j is updated.
+    for (int j = 1; j <= n; ++j) {
+      std::vector<double>& current = counts[static_cast<size_t>(j)];  // counts(i - 1, j, .) on entry
+      const std::vector<double>& b_is_largest = counts[static_cast<size_t>(j) - 1];  // counts(i, j - 1, .)
+      const size_t shift = static_cast<size_t>(j);
+      current.resize(static_cast<size_t>(i) * shift + 1, 0.0);
+      // u descending: counts(i - 1, j, u - j) is read before it is overwritten.
+      for (size_t u = current.size(); u-- > 0;) {
+        const double a_is_largest = u >= shift ? current[u - shift] : 0.0;
+        current[u] = a_is_largest + (u < b_is_largest.size() ? b_is_largest[u] : 0.0);
+      }
+    }
+  }
+  return std::move(counts[static_cast<size_t>(n)]);
 }
 
 // P(W <= q) and P(W > q) summed the way R's pwilcox sums them: over the
