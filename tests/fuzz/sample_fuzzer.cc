@@ -1,6 +1,8 @@
 // Fuzz target: a sample file as `neuroaction stats --a FILE --b FILE` reads
 // it (one number a line), then the statistics the command prints, with the
-// sample compared against itself and against its first half.
+// sample compared against itself, against its first half and, split in two,
+// its first half against the rest. Only the last can be free of ties, so
+// only it reaches the exact p-value (both samples under 50 values, no tie).
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -20,5 +22,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   (void)metrics::WilcoxonRankSumTest(*sample, *sample);
   const std::vector<double> half(sample->begin(), sample->begin() + static_cast<long>((sample->size() + 1) / 2));
   (void)metrics::WilcoxonRankSumTest(*sample, half);
+  if (sample->size() < 2) return 0;
+  const std::vector<double> rest(sample->begin() + static_cast<long>(half.size()), sample->end());
+  (void)metrics::WilcoxonRankSumTest(half, rest);
   return 0;
 }
