@@ -16,8 +16,13 @@
 //              one-step episode, 1 thread each) on a fixed batch, no MOEA,
 //              and the bytes on the wire per candidate.
 //
+//   Each configuration's wall time is also split into the time inside
+//   Evaluate calls and the loop's own work, and the remote ones are compared
+//   call by call with the embedded run of the same repetition (per training
+//   call, and the test re-evaluation), so that an overhead can be placed.
+//
 //   bench_distributed [--threads 2] [--repetitions 3] [--light_workers 64] [--sections overhead,scaling,coordinator]
-//                     [--overhead_at paper,500]
+//                     [--overhead_at paper,500] [--guided_factor 2] [--queue_depth 2]
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -57,6 +62,9 @@ ABSL_FLAG(std::string, sections, "overhead,scaling,coordinator", "Which sections
 ABSL_FLAG(std::string, overhead_at, "paper,500",
           "Overhead settings: 'paper' (population 50, 1000 evaluations) and/or '500' (population 500, 5000 "
           "evaluations)");
+ABSL_FLAG(double, guided_factor, neuroaction::coordinator::SchedulerOptions{}.guided_factor,
+          "The remote evaluator's guided factor (a batch is the pending rows x its threads / (this x all threads))");
+ABSL_FLAG(int, queue_depth, neuroaction::coordinator::PoolOptions{}.queue_depth, "Batches in flight per worker");
 ABSL_FLAG(std::string, bin, "", "Folder with neuroaction-worker; default: this program's folder");
 
 namespace {
@@ -139,6 +147,7 @@ class WorkerProcesses {
 struct Measurement {
   double wall = 0;
   double evaluate_wall = 0;  // inside Evaluate calls; the rest is the loop's own work
+  std::vector<double> calls;  // each Evaluate call's wall seconds
   double coordinator_cpu = 0;
   double worker_cpu = 0;
   coordinator::RemoteEvaluatorStats stats;
@@ -157,14 +166,18 @@ class TimedEvaluator : public problem::Evaluator {
                                                     const problem::BatchOptions& options) override {
     const double start = Now();
     absl::StatusOr<problem::BatchEvaluation> result = inner_.Evaluate(decisions, seeds, options);
-    seconds_ += Now() - start;
+    const double seconds = Now() - start;
+    seconds_ += seconds;
+    calls_.push_back(seconds);
     return result;
   }
   double seconds() const { return seconds_; }
+  const std::vector<double>& calls() const { return calls_; }
 
  private:
   problem::Evaluator& inner_;
   double seconds_ = 0;
+  std::vector<double> calls_;  // each Evaluate call's wall seconds, in order
 };
 
 bool SameFront(const coordinator::ExperimentResult& a, const coordinator::ExperimentResult& b) {
@@ -191,6 +204,8 @@ class Configuration {
     }
     processes_ = std::make_unique<WorkerProcesses>(bin, workers, threads);
     coordinator::RemoteEvaluatorOptions options;
+    options.scheduler.guided_factor = absl::GetFlag(FLAGS_guided_factor);
+    options.pool.queue_depth = absl::GetFlag(FLAGS_queue_depth);
     remote_ = coordinator::RemoteEvaluator::Create(settings.problem, options).value();
     for (const std::string& address : processes_->addresses()) {
       remote_->AddWorker(address, coordinator::WorkerOrigin::kStatic);
@@ -217,6 +232,7 @@ class Configuration {
     Measurement m;
     m.wall = Now() - start;
     m.evaluate_wall = evaluator.seconds();
+    m.calls = evaluator.calls();
     m.coordinator_cpu = ProcessCpuSeconds() - cpu;
     m.worker_cpu = processes_ ? processes_->CpuSeconds() - worker_cpu : 0;
     if (!result.ok()) {
@@ -300,6 +316,23 @@ void Compare(const std::string& title, std::vector<std::unique_ptr<Configuration
     // loop's own work), and the CPU of every process of the configuration.
     std::printf("\n  %-24s evaluating %.3f s, loop %.3f s; CPU %.3f s (coordinator + workers)", "",
                 Median(evaluate_walls), Median(loop_walls), Median(cpus));
+    if (c > 0) {
+      // Evaluate call k of this configuration against call k of the first in
+      // the same repetition (the same rows and seeds: the runs are
+      // deterministic): where the difference comes from, per generation or
+      // from the test re-evaluation (the last call).
+      std::vector<double> generation_extra;
+      std::vector<double> test_extra;
+      for (size_t r = 0; r < runs[c].size(); ++r) {
+        const std::vector<double>& mine = runs[c][r].calls;
+        const std::vector<double>& theirs = runs[0][r].calls;
+        if (mine.size() != theirs.size() || mine.empty()) continue;
+        for (size_t k = 0; k + 1 < mine.size(); ++k) generation_extra.push_back(mine[k] - theirs[k]);
+        test_extra.push_back(mine.back() - theirs.back());
+      }
+      std::printf("\n  %-24s against the first, per training call %+.2f ms (median of %zu), test re-evaluation %+.1f ms",
+                  "", 1e3 * Median(generation_extra), generation_extra.size(), 1e3 * Median(test_extra));
+    }
     if (configurations[c]->remote()) {
       const double batches = static_cast<double>(std::max<int64_t>(1, m.stats.batches));
       const double rows = static_cast<double>(std::max<int64_t>(1, m.stats.rows));
