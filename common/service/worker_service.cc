@@ -94,15 +94,19 @@ grpc::Status WorkerService::Evaluate(grpc::ServerContext* context, const v1::Eva
   // (gRPC calls this on several threads): a batch whose last episodes are
   // running leaves its free threads to the next batch the coordinator queued
   // here, instead of idling at the end of every batch.
-  EvaluateCandidates(**problem, *request, response);
+  if (absl::Status s = EvaluateCandidates(**problem, *request, *context, response); !s.ok()) {
+    spdlog::info("dropped a batch of {} candidates for {}: {}", request->candidates_size(), context->peer(),
+                 std::string(s.message()));
+    return ToGrpcStatus(s);
+  }
   response->set_seconds(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   spdlog::debug("evaluated {} candidates for {} in {:.3f} s", request->candidates_size(), context->peer(),
                 response->seconds());
   return grpc::Status::OK;
 }
 
-void WorkerService::EvaluateCandidates(const CachedProblem& problem, const v1::EvaluateRequest& request,
-                                       v1::EvaluateResponse* response) {
+absl::Status WorkerService::EvaluateCandidates(const CachedProblem& problem, const v1::EvaluateRequest& request,
+                                               grpc::ServerContext& context, v1::EvaluateResponse* response) {
   problem::LocalEvaluator& evaluator = *problem.evaluator;
   const int64_t dimension = policy::ParameterCount(evaluator.spec().architecture);
   const problem::BatchOptions options{.include_episodes = request.include_episodes()};
@@ -116,8 +120,10 @@ void WorkerService::EvaluateCandidates(const CachedProblem& problem, const v1::E
     candidates.push_back(&candidate);
     seeds.push_back(Seeds(candidate));
   }
-  absl::StatusOr<problem::BatchEvaluation> batch =
-      evaluator.EvaluateEach(wire::DecisionMatrix(candidates, dimension), seeds, options);
+  // Asked on this (gRPC's handler) thread, the one its sync API allows.
+  absl::StatusOr<problem::BatchEvaluation> batch = evaluator.EvaluateEach(
+      wire::DecisionMatrix(candidates, dimension), seeds, options, [&context] { return context.IsCancelled(); });
+  if (!batch.ok() && batch.status().code() == absl::StatusCode::kCancelled) return batch.status();
 
   std::vector<v1::CandidateResult> results(candidates.size());
   for (size_t k = 0; k < candidates.size(); ++k) {
@@ -145,6 +151,7 @@ void WorkerService::EvaluateCandidates(const CachedProblem& problem, const v1::E
   }
   response->mutable_results()->Reserve(request.candidates_size());
   for (v1::CandidateResult& result : results) *response->add_results() = std::move(result);
+  return absl::OkStatus();
 }
 
 }  // namespace neuroaction::service

@@ -57,8 +57,11 @@ class WorkerService final : public v1::Worker::Service {
  private:
   // The problem the request is about (checked as above).
   absl::StatusOr<std::shared_ptr<const CachedProblem>> ResolveProblem(const v1::EvaluateRequest& request);
-  void EvaluateCandidates(const CachedProblem& problem, const v1::EvaluateRequest& request,
-                          v1::EvaluateResponse* response);
+  // Fills `response`, or stops early with CANCELLED once `context` says the
+  // caller gave up (its deadline passed, or it cancelled the call because
+  // another worker's copy of the batch answered first).
+  absl::Status EvaluateCandidates(const CachedProblem& problem, const v1::EvaluateRequest& request,
+                                  grpc::ServerContext& context, v1::EvaluateResponse* response);
 
   const WorkerOptions options_;
   ProblemCache problems_;

@@ -73,6 +73,28 @@ TEST(LocalEvaluatorTest, EachRowOnItsOwnSeedsEqualsEvaluatingItAlone) {
   }
 }
 
+// A batch its caller gives up on ends CANCELLED, naming how far it got, and
+// the evaluator's next batch gives the same values as ever.
+TEST(LocalEvaluatorTest, AnAbandonedBatchIsCancelledAndTheNextOneIsUnaffected) {
+  const ProblemSpec spec = DefaultSpec();
+  const Eigen::MatrixXd decisions = UniformDecisions(40, policy::ParameterCount(spec.architecture), 5);
+  const std::vector<uint64_t> seeds = {1, 2, 3};
+  const std::vector<std::span<const uint64_t>> views(40, seeds);
+  std::unique_ptr<LocalEvaluator> evaluator = LocalEvaluator::Create(spec, 2).value();
+  const absl::StatusOr<BatchEvaluation> reference = evaluator->EvaluateEach(decisions, views, {});
+  ASSERT_TRUE(reference.ok()) << reference.status();
+
+  const absl::StatusOr<BatchEvaluation> abandoned = evaluator->EvaluateEach(decisions, views, {}, [] { return true; });
+  ASSERT_EQ(abandoned.status().code(), absl::StatusCode::kCancelled);
+  EXPECT_NE(abandoned.status().message().find("abandoned by its caller after "), std::string::npos)
+      << abandoned.status();
+  EXPECT_NE(abandoned.status().message().find(" of 120 episodes"), std::string::npos) << abandoned.status();
+
+  const absl::StatusOr<BatchEvaluation> again = evaluator->EvaluateEach(decisions, views, {}, [] { return false; });
+  ASSERT_TRUE(again.ok()) << again.status();
+  EXPECT_EQ(again->objectives, reference->objectives);
+}
+
 TEST(LocalEvaluatorTest, EachRowNeedsOneNonEmptySeedList) {
   const ProblemSpec spec = DefaultSpec();
   const Eigen::MatrixXd decisions = UniformDecisions(2, policy::ParameterCount(spec.architecture), 11);

@@ -95,5 +95,38 @@ TEST(ThreadPoolTest, ConcurrentCallsEachRunEveryIndexOnce) {
   }
 }
 
+// A worker whose caller gave up on a batch (another worker's copy answered)
+// must stop starting its episodes: the indices running finish, no new one
+// starts, the call says it did not run them all, and the pool stays usable.
+TEST(ThreadPoolTest, AnAbandonedCallStartsNoFurtherIndexAndReturnsOnceTheRunningOnesEnd) {
+  ThreadPool pool(2);
+  std::atomic<int> started = 0;
+  std::atomic<bool> give_up = false;
+  std::atomic<int> asked = 0;
+  const bool all_ran = pool.ParallelFor(
+      1000,
+      [&](int, int64_t) {
+        if (++started == 4) give_up = true;
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      },
+      [&] {
+        ++asked;
+        return give_up.load();
+      },
+      std::chrono::milliseconds(1));
+  EXPECT_FALSE(all_ran);
+  EXPECT_GT(asked.load(), 0);
+  const int after_return = started.load();
+  EXPECT_GE(after_return, 4);
+  EXPECT_LT(after_return, 20) << "indices kept starting after the caller gave up";
+  std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  EXPECT_EQ(started.load(), after_return) << "an index started after the call returned";
+
+  std::atomic<int> second = 0;
+  EXPECT_TRUE(pool.ParallelFor(10, [&](int, int64_t) { ++second; }, [] { return false; },
+                               std::chrono::milliseconds(1)));
+  EXPECT_EQ(second.load(), 10) << "a call never abandoned runs every index";
+}
+
 }  // namespace
 }  // namespace neuroaction::problem

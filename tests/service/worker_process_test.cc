@@ -341,6 +341,34 @@ TEST_F(WorkerProcessTest, SigtermFinishesTheBatchInFlightThenExitsZero) {
   EXPECT_NE(worker_.Stderr().find("finishing in-flight batches"), std::string::npos) << worker_.Stderr();
 }
 
+// A coordinator cancels a batch another worker's copy answered first: the
+// worker stops starting its episodes (so it is free for the next generation
+// at once) and goes on serving.
+TEST_F(WorkerProcessTest, ACancelledBatchStopsItsEpisodesAndTheWorkerServesOn) {
+  const Eigen::MatrixXd decisions = problem::testing::UniformDecisions(1000, dimension_, 9);
+  const v1::EvaluateRequest request =
+      MakeRequest(spec_, decisions, [](int) { return std::vector<uint64_t>{31, 32, 33, 34, 35, 36, 37, 38}; });
+  grpc::ClientContext context;
+  SetDeadline(context, 120);
+  v1::EvaluateResponse response;
+  grpc::Status status;
+  std::thread client([&] { status = stub_->Evaluate(&context, request, &response); });
+  // Cancelled once the worker runs it (it logs the problem inside its handler).
+  EXPECT_TRUE(worker_.WaitForStderr("new problem", std::chrono::seconds(60))) << worker_.Stderr();
+  context.TryCancel();
+  client.join();
+  EXPECT_EQ(status.error_code(), grpc::StatusCode::CANCELLED) << status.error_message();
+  ASSERT_TRUE(worker_.WaitForStderr("dropped a batch of 1000 candidates", std::chrono::seconds(60)))
+      << worker_.Stderr();
+  const std::string log = worker_.Stderr();
+  const size_t after = log.find("abandoned by its caller after ");
+  ASSERT_NE(after, std::string::npos) << log;
+  const int ran = std::stoi(log.substr(after + std::string("abandoned by its caller after ").size()));
+  EXPECT_LT(ran, 8000) << "every episode of the cancelled batch ran:\n" << log;
+  EXPECT_NE(log.find("of 8000 episodes"), std::string::npos) << log;
+  ExpectStillServing();
+}
+
 TEST_F(WorkerProcessTest, SigintWhenIdleExitsZero) {
   worker_.Signal(SIGINT);
   EXPECT_EQ(worker_.WaitForExit(std::chrono::seconds(30)), std::optional<int>(0)) << worker_.Stderr();

@@ -1,5 +1,6 @@
 #include "common/problem/local/local_evaluator.h"
 
+#include <chrono>
 #include <optional>
 #include <utility>
 
@@ -9,6 +10,13 @@
 #include "common/problem/local/policy_evaluation.h"
 
 namespace neuroaction::problem {
+namespace {
+
+// How often an abandonable batch asks whether to go on: an episode takes
+// milliseconds, so a cancelled batch costs at most a few more.
+constexpr std::chrono::milliseconds kAbandonPoll{2};
+
+}  // namespace
 
 absl::StatusOr<std::unique_ptr<LocalEvaluator>> LocalEvaluator::Create(const ProblemSpec& spec, int threads) {
   if (threads < 1 || threads > 1024) {
@@ -34,7 +42,8 @@ absl::StatusOr<BatchEvaluation> LocalEvaluator::Evaluate(const Eigen::MatrixXd& 
 
 absl::StatusOr<BatchEvaluation> LocalEvaluator::EvaluateEach(const Eigen::MatrixXd& decisions,
                                                              std::span<const std::span<const uint64_t>> seeds_per_row,
-                                                             const BatchOptions& options) {
+                                                             const BatchOptions& options,
+                                                             const std::function<bool()>& abandon) {
   const int64_t dimension = policy::ParameterCount(spec_.architecture);
   if (decisions.rows() > 0 && decisions.cols() != dimension) {
     return absl::InvalidArgumentError(absl::StrCat("Evaluate: decision vectors have ", decisions.cols(),
@@ -74,12 +83,20 @@ absl::StatusOr<BatchEvaluation> LocalEvaluator::EvaluateEach(const Eigen::Matrix
   }
 
   std::vector<std::optional<absl::StatusOr<EpisodeOutcome>>> outcomes(tasks.size());
-  pool_.ParallelFor(static_cast<int64_t>(tasks.size()), [&](int worker, int64_t k) {
+  const auto run = [&](int worker, int64_t k) {
     const Task& task = tasks[static_cast<size_t>(k)];
     outcomes[static_cast<size_t>(k)] =
         RunEpisode(policies[static_cast<size_t>(task.row)], *envs_[static_cast<size_t>(worker)],
                    seeds_per_row[static_cast<size_t>(task.row)][task.seed], spec_.stochastic_actions);
-  });
+  };
+  if (!abandon) {
+    pool_.ParallelFor(static_cast<int64_t>(tasks.size()), run);
+  } else if (!pool_.ParallelFor(static_cast<int64_t>(tasks.size()), run, abandon, kAbandonPoll)) {
+    int64_t ran = 0;
+    for (const auto& outcome : outcomes) ran += outcome.has_value() ? 1 : 0;
+    return absl::CancelledError(
+        absl::StrCat("Evaluate: abandoned by its caller after ", ran, " of ", tasks.size(), " episodes"));
+  }
 
   BatchEvaluation batch;
   batch.objectives.resize(rows, kObjectiveCount);

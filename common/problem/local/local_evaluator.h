@@ -7,6 +7,7 @@
 // simulator serves one episode at a time whichever call it belongs to.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <span>
 #include <vector>
@@ -34,9 +35,15 @@ class LocalEvaluator final : public Evaluator {
   // with a batch whose candidates carry different seed lists (such as one
   // candidate's seeds cut into chunks). Row i's result equals Evaluate of
   // that row alone on seeds_per_row[i].
+  //
+  // `abandon`, when given, is asked every few milliseconds on the calling
+  // thread while the episodes run; once it says true no further episode
+  // starts and the result is CANCELLED (a worker whose caller gave up on the
+  // batch, e.g. because another worker's copy answered first).
   absl::StatusOr<BatchEvaluation> EvaluateEach(const Eigen::MatrixXd& decisions,
                                                std::span<const std::span<const uint64_t>> seeds_per_row,
-                                               const BatchOptions& options);
+                                               const BatchOptions& options,
+                                               const std::function<bool()>& abandon = nullptr);
 
  private:
   LocalEvaluator(const ProblemSpec& spec, int threads);

@@ -1,5 +1,7 @@
 #include "common/problem/local/thread_pool.h"
 
+#include <algorithm>
+
 namespace neuroaction::problem {
 
 ThreadPool::ThreadPool(int threads) {
@@ -26,6 +28,27 @@ void ThreadPool::ParallelFor(int64_t count, const std::function<void(int, int64_
   loops_.push_back(&loop);
   work_ready_.notify_all();
   loop_done_.wait(lock, [&] { return loop.finished == loop.count; });
+}
+
+bool ThreadPool::ParallelFor(int64_t count, const std::function<void(int, int64_t)>& task,
+                             const std::function<bool()>& abandon, std::chrono::milliseconds poll) {
+  if (count <= 0) return true;
+  Loop loop{.task = &task, .count = count, .next = 0, .finished = 0};
+  std::unique_lock<std::mutex> lock(mutex_);
+  loops_.push_back(&loop);
+  work_ready_.notify_all();
+  while (!loop_done_.wait_for(lock, poll, [&] { return loop.finished == loop.count; })) {
+    lock.unlock();
+    const bool give_up = abandon();
+    lock.lock();
+    if (!give_up || loop.next == loop.count) continue;
+    // Hand out nothing more: the loop ends with the indices already taken.
+    std::erase(loops_, &loop);
+    loop.count = loop.next;
+    loop_done_.wait(lock, [&] { return loop.finished == loop.count; });
+    return false;
+  }
+  return true;
 }
 
 void ThreadPool::WorkerLoop(int worker) {

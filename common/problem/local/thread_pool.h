@@ -3,6 +3,7 @@
 // simulator per thread) are created once and reused across batches.
 #pragma once
 
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
@@ -37,6 +38,14 @@ class ThreadPool {
   // batch while the next is queued keeps all its threads busy that way.)
   // `task` must not throw.
   void ParallelFor(int64_t count, const std::function<void(int worker, int64_t index)>& task);
+
+  // The same, for a caller that may give up: while it waits it asks
+  // `abandon` every `poll` (on its own thread, so `abandon` may use what is
+  // only safe there); once that says true, indices not yet handed out are
+  // never run, and it returns, false, when the ones already running have
+  // returned. True when every index ran.
+  bool ParallelFor(int64_t count, const std::function<void(int worker, int64_t index)>& task,
+                   const std::function<bool()>& abandon, std::chrono::milliseconds poll);
 
  private:
   // One ParallelFor call; lives on its caller's stack until finished == count.
