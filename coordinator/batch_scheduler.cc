@@ -37,7 +37,7 @@ std::optional<BatchScheduler::Batch> BatchScheduler::Next(const std::string& wor
                                                           double seconds_per_row, int max_rows,
                                                           Clock::time_point now) {
   if (done()) return std::nullopt;
-  if (pending_.empty()) return Duplicate(worker, seconds_per_row, max_rows, now);
+  if (pending_.empty()) return Duplicate(worker, threads, seconds_per_row, max_rows, now);
   int size = BatchSize(threads, live_threads, max_rows);
   const int64_t in_flight = rows_in_flight_on(worker);
   if (in_flight >= std::max(1, threads)) {
@@ -62,19 +62,44 @@ std::optional<BatchScheduler::Batch> BatchScheduler::Next(const std::string& wor
     rows.push_back(*pending_.begin());
     pending_.erase(pending_.begin());
   }
-  return Launch(worker, std::move(rows), /*duplicate=*/false, seconds_per_row, now);
+  return Launch(worker, threads, std::move(rows), /*duplicate=*/false, seconds_per_row, now);
 }
 
-std::optional<BatchScheduler::Batch> BatchScheduler::Duplicate(const std::string& worker, double seconds_per_row,
-                                                               int max_rows, Clock::time_point now) {
+bool BatchScheduler::Copyable(const InFlight& batch) const {
+  return std::any_of(batch.rows.begin(), batch.rows.end(), [&](int64_t row) {
+    return !done_[static_cast<size_t>(row)] && copies_[static_cast<size_t>(row)] < options_.max_copies;
+  });
+}
+
+const BatchScheduler::InFlight* BatchScheduler::MostQueuedBehind(const std::string& worker) const {
+  // Rows ahead of each batch on its worker: batches_ is in launch order, and
+  // a worker runs its batches in the order they came.
+  std::map<std::string, int64_t> ahead;
+  const InFlight* last = nullptr;
+  int64_t most = 0;
+  for (const auto& [id, batch] : batches_) {
+    int64_t& before = ahead[batch.worker];
+    if (batch.worker != worker && before >= batch.worker_threads && before >= most && Copyable(batch)) {
+      last = &batch;
+      most = before;
+    }
+    before += static_cast<int64_t>(batch.rows.size());
+  }
+  return last;
+}
+
+std::optional<BatchScheduler::Batch> BatchScheduler::Duplicate(const std::string& worker, int threads,
+                                                               double seconds_per_row, int max_rows,
+                                                               Clock::time_point now) {
   const InFlight* straggler = nullptr;
   for (const auto& [id, batch] : batches_) {
-    if (batch.worker == worker || !batch.overdue_at || *batch.overdue_at > now) continue;
-    const bool copyable = std::any_of(batch.rows.begin(), batch.rows.end(), [&](int64_t row) {
-      return !done_[static_cast<size_t>(row)] && copies_[static_cast<size_t>(row)] < options_.max_copies;
-    });
-    if (!copyable) continue;
+    if (batch.worker == worker || !batch.overdue_at || *batch.overdue_at > now || !Copyable(batch)) continue;
     if (straggler == nullptr || *batch.overdue_at < *straggler->overdue_at) straggler = &batch;
+  }
+  bool of_queued = false;
+  if (straggler == nullptr && rows_in_flight_on(worker) == 0) {
+    straggler = MostQueuedBehind(worker);
+    of_queued = true;
   }
   if (straggler == nullptr) return std::nullopt;
   std::vector<int64_t> rows;
@@ -84,13 +109,16 @@ std::optional<BatchScheduler::Batch> BatchScheduler::Duplicate(const std::string
       rows.push_back(row);
     }
   }
-  return Launch(worker, std::move(rows), /*duplicate=*/true, seconds_per_row, now);
+  Batch copy = Launch(worker, threads, std::move(rows), /*duplicate=*/true, seconds_per_row, now);
+  copy.of_queued = of_queued;
+  return copy;
 }
 
-BatchScheduler::Batch BatchScheduler::Launch(const std::string& worker, std::vector<int64_t> rows, bool duplicate,
-                                             double seconds_per_row, Clock::time_point now) {
+BatchScheduler::Batch BatchScheduler::Launch(const std::string& worker, int threads, std::vector<int64_t> rows,
+                                             bool duplicate, double seconds_per_row, Clock::time_point now) {
   InFlight flight;
   flight.worker = worker;
+  flight.worker_threads = std::max(1, threads);
   flight.sent = now;
   if (seconds_per_row > 0) {
     // Batches on one worker are answered one after another, so this one is
@@ -104,7 +132,7 @@ BatchScheduler::Batch BatchScheduler::Launch(const std::string& worker, std::vec
   flight.rows = rows;
   const uint64_t id = next_id_++;
   batches_.emplace(id, std::move(flight));
-  return Batch{id, std::move(rows), duplicate};
+  return Batch{id, std::move(rows), duplicate, /*of_queued=*/false};
 }
 
 int64_t BatchScheduler::Answer(uint64_t batch_id, std::vector<RowResult> results) {
@@ -138,6 +166,11 @@ int64_t BatchScheduler::Fail(uint64_t batch_id) {
   }
   batches_.erase(it);
   return requeued;
+}
+
+bool BatchScheduler::overdue(uint64_t batch_id, Clock::time_point now) const {
+  const auto it = batches_.find(batch_id);
+  return it != batches_.end() && it->second.overdue_at && *it->second.overdue_at <= now;
 }
 
 int64_t BatchScheduler::rows_in_flight_on(const std::string& worker) const {

@@ -16,7 +16,10 @@
 // nothing is pending, a batch that is overdue (straggler_factor times its
 // expected time) is duplicated to a worker with a free slot; the first
 // answer for a row wins and later ones are ignored, which is safe because
-// an evaluation is a pure function of (vector, seeds).
+// an evaluation is a pure function of (vector, seeds). Likewise, a worker
+// with nothing to do once nothing is pending gets a copy of the batch that
+// waits behind the most rows on another worker (the one that would finish
+// the generation last); the caller cancels the copy that loses.
 //
 // Pure bookkeeping: no I/O, no threads, no clock of its own (the caller
 // passes `now`). Not thread-safe.
@@ -66,7 +69,8 @@ class BatchScheduler {
   struct Batch {
     uint64_t id = 0;
     std::vector<int64_t> rows;  // increasing
-    bool duplicate = false;     // a copy of a straggler's batch
+    bool duplicate = false;     // a copy of a straggler's batch, or of one queued behind others
+    bool of_queued = false;     // the copy is of a batch waiting behind others, not of a late one
   };
 
   // `rows` >= 0 rows to evaluate on `episodes_per_row` >= 1 seeds each.
@@ -95,6 +99,8 @@ class BatchScheduler {
   // Rows of batches in flight on `worker`.
   int64_t rows_in_flight_on(const std::string& worker) const;
   bool in_flight(uint64_t batch_id) const { return batches_.contains(batch_id); }
+  // The batch is in flight past its straggler time (a frozen or slow worker).
+  bool overdue(uint64_t batch_id, Clock::time_point now) const;
   // The earliest time after `now` at which an in-flight batch becomes a
   // straggler (nullopt: none will, e.g. no estimate yet), so the caller knows
   // when to look again. Batches overdue already need no timer: they are
@@ -107,6 +113,7 @@ class BatchScheduler {
  private:
   struct InFlight {
     std::string worker;
+    int worker_threads = 1;
     std::vector<int64_t> rows;
     Clock::time_point sent;
     // When it counts as a straggler; nullopt without an estimate.
@@ -116,10 +123,14 @@ class BatchScheduler {
   // Rows that give each of `threads` threads min_episodes_per_thread episodes.
   int64_t MinimumRows(int threads) const;
   int BatchSize(int threads, int live_threads, int max_rows) const;
-  std::optional<Batch> Duplicate(const std::string& worker, double seconds_per_row, int max_rows,
+  std::optional<Batch> Duplicate(const std::string& worker, int threads, double seconds_per_row, int max_rows,
                                  Clock::time_point now);
-  Batch Launch(const std::string& worker, std::vector<int64_t> rows, bool duplicate, double seconds_per_row,
-               Clock::time_point now);
+  // The batch of another worker that waits behind the most rows of its own
+  // worker (its threads all busy ahead of it), if any row of it can be copied.
+  const InFlight* MostQueuedBehind(const std::string& worker) const;
+  bool Copyable(const InFlight& batch) const;
+  Batch Launch(const std::string& worker, int threads, std::vector<int64_t> rows, bool duplicate,
+               double seconds_per_row, Clock::time_point now);
 
   int64_t rows_;
   int episodes_per_row_;

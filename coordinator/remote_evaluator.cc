@@ -302,8 +302,14 @@ std::vector<std::shared_ptr<RemoteEvaluator::Call>> RemoteEvaluator::Dispatch(Jo
       call->sent = now;
       if (call->batch.duplicate) {
         ++stats_.duplicate_batches;
-        spdlog::info("batch {} ({}) is late; a copy goes to {}", call->batch.id,
-                     Counted(static_cast<int64_t>(call->batch.rows.size()), "candidate"), worker.address);
+        if (call->batch.of_queued) {
+          // Routine at the end of a generation: debug, not info.
+          spdlog::debug("{} waiting behind others; a copy goes to idle {}",
+                        Counted(static_cast<int64_t>(call->batch.rows.size()), "candidate"), worker.address);
+        } else {
+          spdlog::info("batch {} ({}) is late; a copy goes to {}", call->batch.id,
+                       Counted(static_cast<int64_t>(call->batch.rows.size()), "candidate"), worker.address);
+        }
       }
       // Counts the batch in worker.batches_in_flight.
       pool_.BatchSent(worker.address, static_cast<int64_t>(call->batch.rows.size()));
@@ -521,6 +527,19 @@ absl::StatusOr<problem::BatchEvaluation> RemoteEvaluator::Evaluate(const Eigen::
   }
   waiting_ = false;
   job_ = nullptr;
+  // What is still in flight for this job only holds rows that another copy
+  // answered first: cancelled (blameless), so that those workers drop the
+  // rest of it and start on the next generation's batches instead. Not a
+  // late one: its deadline tells a frozen worker from a slow one, and until
+  // then the batch keeps such a worker's slots, so it gets no new batch.
+  if (failure.ok()) {
+    const Clock::time_point now = Clock::now();
+    for (auto& [id, call] : calls_) {
+      if (call->job != job.id || job.scheduler.overdue(call->batch.id, now)) continue;
+      call->cancelled = true;
+      call->rpc.Cancel();
+    }
+  }
   if (!failure.ok()) {
     CancelCalls(job.id);
     // The calls' callbacks still refer to the job's scheduler through

@@ -97,6 +97,33 @@ TEST(BatchSchedulerTest, ABusyWorkerIsNotQueuedTheRowsAnIdleOneWillNeed) {
   EXPECT_EQ(alone.Next("a", 1, 1, 0, 1000, kStart)->rows.size(), 2u);
 }
 
+TEST(BatchSchedulerTest, AnIdleWorkerGetsACopyOfTheBatchWaitingBehindAnothersRows) {
+  // 2 workers of 1 thread, 4 rows: a runs row 0 with row 2 queued behind it.
+  BatchScheduler scheduler(4, 2, SchedulerOptions{});
+  const BatchScheduler::Batch a1 = *scheduler.Next("a", 1, 2, 0, 1000, kStart);
+  const BatchScheduler::Batch b1 = *scheduler.Next("b", 1, 2, 0, 1000, kStart);
+  const BatchScheduler::Batch a2 = *scheduler.Next("a", 1, 2, 0, 1000, kStart);
+  ASSERT_EQ(a2.rows, std::vector<int64_t>{2});
+  scheduler.Answer(b1.id, ResultsFor(b1, "b"));
+  const BatchScheduler::Batch b2 = *scheduler.Next("b", 1, 2, 0, 1000, kStart);
+  ASSERT_EQ(b2.rows, std::vector<int64_t>{3});
+  EXPECT_FALSE(scheduler.Next("b", 1, 2, 0, 1000, kStart).has_value()) << "b is busy: nothing to copy for it";
+  scheduler.Answer(b2.id, ResultsFor(b2, "b"));
+  // b is idle, nothing is pending, and a's row 2 waits behind its row 0.
+  const std::optional<BatchScheduler::Batch> copy = scheduler.Next("b", 1, 2, 0, 1000, kStart);
+  ASSERT_TRUE(copy.has_value());
+  EXPECT_TRUE(copy->duplicate);
+  EXPECT_TRUE(copy->of_queued);
+  EXPECT_EQ(copy->rows, std::vector<int64_t>{2});
+  EXPECT_FALSE(scheduler.Next("b", 1, 2, 0, 1000, kStart).has_value()) << "row 0 runs on a already";
+  EXPECT_EQ(scheduler.Answer(copy->id, ResultsFor(*copy, "b")), 1);
+  EXPECT_FALSE(scheduler.overdue(a2.id, kStart)) << "the loser is not late: the caller may cancel it";
+  scheduler.Answer(a1.id, ResultsFor(a1, "a"));
+  EXPECT_TRUE(scheduler.done());
+  EXPECT_EQ(scheduler.results()[2].evaluated_by, "b");
+  EXPECT_EQ(scheduler.Answer(a2.id, ResultsFor(a2, "a")), 0);
+}
+
 TEST(BatchSchedulerTest, AFailedBatchsRowsAreSentAgainFirst) {
   BatchScheduler scheduler(20, 1, SchedulerOptions{});
   const BatchScheduler::Batch first = *scheduler.Next("a", 1, 2, 0, 1000, kStart);
