@@ -45,6 +45,9 @@ if(NEUROACTION_TSAN)
   endif()
   add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
   add_link_options(-fsanitize=thread)
+  # protobuf's map_field.h with the layout of Debian's uninstrumented
+  # libprotobuf (under TSan it grows MapFieldBase; the header says why).
+  include_directories(BEFORE SYSTEM ${PROJECT_SOURCE_DIR}/tests/tsan/include)
 endif()
 
 # Bit-exactness with highway-env (float64 Python, evaluated left to right)

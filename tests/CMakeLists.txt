@@ -6,15 +6,12 @@ set(NEUROACTION_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 # The tests of the concurrent parts (thread pool, evaluators, coordinator,
 # worker) that the ThreadSanitizer stage of CI runs (tests/tsan/run.sh): their
 # tests carry the ctest label "tsan" and the target neuroaction_tsan_tests
-# builds them with the binaries they start. The one place they are chosen.
-# Not coordinator_distributed_test: with GCC's TSan the neuroaction and
-# neuroaction-coordinator binaries abort in protobuf's JSON printer
-# (message_lite.cc "CHECK failed: target + size == res", single-threaded,
-# in ConfigToJson), and building them doubles the stage's build time.
+# builds them with the binaries they start. The one place they are chosen
+# (the few test cases left out: tests/tsan/run.sh).
 set(NEUROACTION_TSAN_TESTS
   problem_thread_pool_test problem_local_evaluator_test
   coordinator_batch_scheduler_test coordinator_worker_pool_test coordinator_run_status_test
-  coordinator_remote_evaluator_test
+  coordinator_remote_evaluator_test coordinator_distributed_test
   service_problem_cache_test service_registration_test service_worker_process_test)
 add_custom_target(neuroaction_tsan_tests)
 

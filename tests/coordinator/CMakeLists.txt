@@ -44,7 +44,13 @@ neuroaction_test(coordinator_soak_test SOURCES soak_test.cc LIBS nlohmann_json::
   RESOURCE_LOCK netns TIMEOUT 240)
 foreach(binary neuroaction neuroaction-coordinator neuroaction-worker neuroaction-status)
   if(TARGET ${binary})
-    add_dependencies(coordinator_distributed_test ${binary})
+    # The ThreadSanitizer stage runs coordinator_distributed_test without its
+    # one `neuroaction experiment` test (tests/tsan/run.sh) and so builds no
+    # neuroaction CLI: its report and render libraries would double the
+    # stage's build.
+    if(NOT (NEUROACTION_TSAN AND binary STREQUAL "neuroaction"))
+      add_dependencies(coordinator_distributed_test ${binary})
+    endif()
     add_dependencies(coordinator_netns_test ${binary})
     add_dependencies(coordinator_soak_test ${binary})
   endif()

@@ -265,7 +265,10 @@ TEST_F(DistributedTest, StatusClientShowsALiveRunAsATableAndAsJson) {
   ChildProcess& coordinator =
       StartCoordinator(R"({"population": 10, "evaluations": 100000, "seed": 1, "test_seeds": 2})", "run",
                        {"--workers", Address(1), "--listen", CoordinatorAddress()});
-  ASSERT_TRUE(WaitForStatus([](const nlohmann::json& status) { return status["generation"].get<int>() >= 1; },
+  // Generation 2: the ETA is the mean of the generations after the first this
+  // process saw end, so it is 0 until then (a wait for generation 1 failed
+  // the eta_seconds check below under ThreadSanitizer's slower run).
+  ASSERT_TRUE(WaitForStatus([](const nlohmann::json& status) { return status["generation"].get<int>() >= 2; },
                             seconds(30)))
       << coordinator.err();
 
@@ -290,9 +293,9 @@ TEST_F(DistributedTest, StatusClientShowsALiveRunAsATableAndAsJson) {
   EXPECT_EQ(status["algorithm"], "nsga2");
   EXPECT_EQ(status["generations"], 10000);
   EXPECT_EQ(status["evaluations_budget"], 100000);
-  EXPECT_GE(status["generation"].get<int>(), 1);
+  EXPECT_GE(status["generation"].get<int>(), 2);
   EXPECT_EQ(status["evaluations"].get<int>() % 10, 0);
-  EXPECT_GE(status["evaluations"].get<int>(), 10);
+  EXPECT_GE(status["evaluations"].get<int>(), 20);
   EXPECT_TRUE(status["hypervolume"].is_number());
   EXPECT_GE(status["front_size"].get<int>(), 1);
   EXPECT_GT(status["eta_seconds"].get<double>(), 0.0);

@@ -312,9 +312,16 @@ TEST_F(WorkerProcessTest, SigtermFinishesTheBatchInFlightThenExitsZero) {
   // logs the batch's problem (inside its handler), not after a fixed sleep: on
   // a loaded machine the request may not have arrived 300 ms after the call,
   // and a shutdown cancels a call the server has not yet started.
+#if defined(__SANITIZE_THREAD__)
+  // ThreadSanitizer's worker runs an episode about ten times slower (8,000
+  // took 155 s, past the call's 120 s deadline): one seed per candidate, 1,000
+  // episodes, still far longer than the signal takes to arrive.
+  const std::vector<uint64_t> seeds = {21};
+#else
+  const std::vector<uint64_t> seeds = {21, 22, 23, 24, 25, 26, 27, 28};
+#endif
   const Eigen::MatrixXd decisions = problem::testing::UniformDecisions(1000, dimension_, 8);
-  const v1::EvaluateRequest request =
-      MakeRequest(spec_, decisions, [](int) { return std::vector<uint64_t>{21, 22, 23, 24, 25, 26, 27, 28}; });
+  const v1::EvaluateRequest request = MakeRequest(spec_, decisions, [&](int) { return seeds; });
   std::atomic<bool> done = false;
   v1::EvaluateResponse response;
   grpc::Status status;

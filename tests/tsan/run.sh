@@ -2,7 +2,7 @@
 # The ThreadSanitizer stage of CI (deploy/test.sh): builds the tests of the
 # concurrent parts (thread pool, local and remote evaluators, batch
 # scheduler, worker pool, run status, worker service, the distributed mode
-# with real coordinator and worker processes) with -fsanitize=thread in
+# with real coordinator, worker and status processes) with -fsanitize=thread in
 # build-tsan/ and runs them through ctest. Which tests: NEUROACTION_TSAN_TESTS
 # in tests/CMakeLists.txt (ctest label "tsan"); only they and the binaries
 # they start are built, not the whole tree, to keep CI near 25 minutes
@@ -36,12 +36,22 @@ mkdir -p "$reports"
 # abseil make from their own (uninstrumented) code, through memcpy, epoll and
 # the like, are not checked; their synchronisation is invisible to TSan.
 # Children inherit the options (the tests start them with this environment).
-export TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 ignore_noninstrumented_modules=1 log_path=$reports/report suppressions=$PWD/tests/tsan/suppressions.txt ${TSAN_OPTIONS:-}"
+# history_size=7 (the most, 4M accesses per thread; the default 2 keeps 128K):
+# a suppressed gRPC hand-off is only recognised if the stack of its earlier
+# access can still be restored, and a coordinator's call can stay in flight
+# for seconds of the generation loop's work (a report "failed to restore the
+# stack" for the write of CallbackUnaryCallImpl, suppressions.txt).
+export TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 ignore_noninstrumented_modules=1 history_size=7 log_path=$reports/report suppressions=$PWD/tests/tsan/suppressions.txt ${TSAN_OPTIONS:-}"
 status=0
-# Left out: the one test whose timing assumes an uninstrumented worker (a batch
-# of 8,000 episodes within its 120 s deadline; TSan makes the episodes about
-# ten times slower). Its signal handling is covered by SigintWhenIdleExitsZero.
-skip='WorkerProcessTest.SigtermFinishesTheBatchInFlightThenExitsZero'
+# Left out of coordinator_distributed_test (the distributed mode end to end,
+# real coordinator, worker and status processes): the suite run (it needs the
+# neuroaction CLI, whose report and render libraries this stage does not
+# build), a worker registering mid-run (about a minute under TSan; the
+# registration service is service_registration_test's) and the coordinator
+# killed and resumed (its concurrency is the plain run's). Kept: a run on one
+# and on three workers, a worker killed and another frozen mid-generation, the
+# status service during a run, SIGTERM, no worker answering.
+skip='DistributedTest\.(ASuiteOnWorkers|AWorkerStartedWithCoordinator|ACoordinatorKilledMidRun)'
 ctest --test-dir "$build_dir" -L tsan -E "$skip" --output-on-failure -j"$jobs" --timeout 900 "$@" || status=$?
 if compgen -G "$reports/report.*" > /dev/null; then
   for report in "$reports"/report.*; do
