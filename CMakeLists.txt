@@ -50,6 +50,18 @@ if(NEUROACTION_TSAN)
   include_directories(BEFORE SYSTEM ${PROJECT_SOURCE_DIR}/tests/tsan/include)
 endif()
 
+# lld (deploy/install-deps.sh) links about three times faster than GNU ld
+# (docs/benchmarks.md "CI time"); GNU ld where lld is not installed, for
+# the programs that link-time optimise the simulator (common/highway/CMakeLists.txt),
+# and in the sanitizer builds (not tried with lld there yet).
+if(NOT NEUROACTION_SANITIZE AND NOT NEUROACTION_TSAN AND NOT NEUROACTION_FUZZ)
+  include(CheckLinkerFlag)
+  check_linker_flag(CXX -fuse-ld=lld NEUROACTION_HAVE_LLD)
+  if(NEUROACTION_HAVE_LLD)
+    add_link_options(-fuse-ld=lld)
+  endif()
+endif()
+
 # Bit-exactness with highway-env (float64 Python, evaluated left to right)
 # requires that the compiler never fuses multiply-adds or reassociates.
 add_compile_options(-ffp-contract=off -fno-fast-math)

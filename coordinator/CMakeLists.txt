@@ -57,6 +57,8 @@ target_link_libraries(neuroaction_evaluation_flags PUBLIC neuroaction_coordinato
 
 add_executable(neuroaction-coordinator main.cc)
 neuroaction_strict(neuroaction-coordinator)
+# The simulator link-time optimised (common/highway/CMakeLists.txt).
+set_property(TARGET neuroaction-coordinator PROPERTY NEUROACTION_LTO ON)
 target_link_libraries(neuroaction-coordinator PRIVATE
   neuroaction_coordinator neuroaction_coordinator_remote neuroaction_problem_local neuroaction_cli
   neuroaction_security_flags neuroaction_evaluation_flags absl::flags

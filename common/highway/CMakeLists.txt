@@ -41,9 +41,18 @@ endif()
 # directive of numerics.h next to the calls it renames. Off in sanitizer
 # and fuzz builds, where it only slows the link (and clang has no
 # -flto-partition).
+# The optimisation runs in the link of each program whose target has the
+# property NEUROACTION_LTO (the shipped binaries, the benchmarks and the
+# golden test), with GNU ld, which runs GCC's LTO plugin (lld cannot). Every
+# other program (most tests) links the machine code that the fat objects also
+# hold, compiled from the same sources with the same flags: redoing the LTO
+# in each of ~50 test links cost about 4 s of CPU per link (docs/benchmarks.md
+# "CI time").
 include(CheckIPOSupported)
 check_ipo_supported(RESULT neuroaction_highway_ipo OUTPUT neuroaction_highway_ipo_error LANGUAGES CXX)
 if(neuroaction_highway_ipo AND NOT NEUROACTION_SANITIZE AND NOT NEUROACTION_FUZZ AND NOT NEUROACTION_TSAN)
   set_property(TARGET neuroaction_highway PROPERTY INTERPROCEDURAL_OPTIMIZATION TRUE)
-  target_link_options(neuroaction_highway INTERFACE -flto-partition=one)
+  target_compile_options(neuroaction_highway PRIVATE -ffat-lto-objects)
+  target_link_options(neuroaction_highway INTERFACE
+    "$<IF:$<BOOL:$<TARGET_PROPERTY:NEUROACTION_LTO>>,-flto-partition=one;-fuse-ld=bfd,-fno-lto>")
 endif()

@@ -48,3 +48,10 @@ target_link_libraries(bench_distributed PRIVATE neuroaction_coordinator neuroact
 if(TARGET neuroaction-worker)
   add_dependencies(bench_distributed neuroaction-worker)
 endif()
+
+# Measured as shipped: the simulator link-time optimised (common/highway/CMakeLists.txt).
+foreach(bench IN ITEMS bench_experiment bench_run_store bench_wire bench_distributed)
+  if(TARGET ${bench})
+    set_property(TARGET ${bench} PROPERTY NEUROACTION_LTO ON)
+  endif()
+endforeach()

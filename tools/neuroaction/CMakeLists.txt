@@ -14,6 +14,8 @@ add_executable(neuroaction
   drive_command.cc
 )
 neuroaction_strict(neuroaction)
+# The simulator link-time optimised (common/highway/CMakeLists.txt).
+set_property(TARGET neuroaction PROPERTY NEUROACTION_LTO ON)
 target_include_directories(neuroaction PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(neuroaction PRIVATE
   neuroaction_report neuroaction_coordinator neuroaction_coordinator_remote neuroaction_evaluation_flags
