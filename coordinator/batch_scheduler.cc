@@ -65,10 +65,12 @@ std::optional<BatchScheduler::Batch> BatchScheduler::Next(const std::string& wor
   return Launch(worker, threads, std::move(rows), /*duplicate=*/false, seconds_per_row, now);
 }
 
+bool BatchScheduler::RowCopyable(int64_t row) const {
+  return !done_[static_cast<size_t>(row)] && copies_[static_cast<size_t>(row)] < options_.max_copies;
+}
+
 bool BatchScheduler::Copyable(const InFlight& batch) const {
-  return std::any_of(batch.rows.begin(), batch.rows.end(), [&](int64_t row) {
-    return !done_[static_cast<size_t>(row)] && copies_[static_cast<size_t>(row)] < options_.max_copies;
-  });
+  return std::any_of(batch.rows.begin(), batch.rows.end(), [&](int64_t row) { return RowCopyable(row); });
 }
 
 const BatchScheduler::InFlight* BatchScheduler::MostQueuedBehind(const std::string& worker) const {
@@ -105,9 +107,7 @@ std::optional<BatchScheduler::Batch> BatchScheduler::Duplicate(const std::string
   std::vector<int64_t> rows;
   for (int64_t row : straggler->rows) {
     if (static_cast<int>(rows.size()) >= std::max(1, max_rows)) break;
-    if (!done_[static_cast<size_t>(row)] && copies_[static_cast<size_t>(row)] < options_.max_copies) {
-      rows.push_back(row);
-    }
+    if (RowCopyable(row)) rows.push_back(row);
   }
   Batch copy = Launch(worker, threads, std::move(rows), /*duplicate=*/true, seconds_per_row, now);
   copy.of_queued = of_queued;

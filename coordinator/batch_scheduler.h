@@ -128,6 +128,7 @@ class BatchScheduler {
   // The batch of another worker that waits behind the most rows of its own
   // worker (its threads all busy ahead of it), if any row of it can be copied.
   const InFlight* MostQueuedBehind(const std::string& worker) const;
+  bool RowCopyable(int64_t row) const;  // not done and in fewer than max_copies batches
   bool Copyable(const InFlight& batch) const;
   Batch Launch(const std::string& worker, int threads, std::vector<int64_t> rows, bool duplicate,
                double seconds_per_row, Clock::time_point now);

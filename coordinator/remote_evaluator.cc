@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <utility>
 
 #include "absl/strings/str_cat.h"
@@ -205,20 +206,20 @@ std::shared_ptr<WorkerClient> RemoteEvaluator::ClientFor(const std::string& addr
   return client;
 }
 
-void RemoteEvaluator::CancelCalls(uint64_t job_id) {
+void RemoteEvaluator::CancelCallsWhere(const std::function<bool(const Call&)>& which) {
   for (auto& [id, call] : calls_) {
-    if (job_id != 0 && call->job != job_id) continue;
+    if (!which(*call)) continue;
     call->cancelled = true;
     call->rpc.Cancel();
   }
 }
 
+void RemoteEvaluator::CancelCalls(uint64_t job_id) {
+  CancelCallsWhere([job_id](const Call& call) { return job_id == 0 || call.job == job_id; });
+}
+
 void RemoteEvaluator::CancelCallsTo(const std::string& address) {
-  for (auto& [id, call] : calls_) {
-    if (call->address != address) continue;
-    call->cancelled = true;
-    call->rpc.Cancel();
-  }
+  CancelCallsWhere([&address](const Call& call) { return call.address == address; });
 }
 
 void RemoteEvaluator::MaintenanceLoop() {
@@ -534,13 +535,9 @@ absl::StatusOr<problem::BatchEvaluation> RemoteEvaluator::Evaluate(const Eigen::
   // then the batch keeps such a worker's slots, so it gets no new batch.
   if (failure.ok()) {
     const Clock::time_point now = Clock::now();
-    for (auto& [id, call] : calls_) {
-      if (call->job != job.id || job.scheduler.overdue(call->batch.id, now)) continue;
-      call->cancelled = true;
-      call->rpc.Cancel();
-    }
-  }
-  if (!failure.ok()) {
+    CancelCallsWhere(
+        [&](const Call& call) { return call.job == job.id && !job.scheduler.overdue(call.batch.id, now); });
+  } else {
     CancelCalls(job.id);
     // The calls' callbacks still refer to the job's scheduler through
     // job_ only, which no longer points here; they may finish later.

@@ -22,6 +22,7 @@
 #include <condition_variable>
 #include <cstdint>
 #include <map>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -119,6 +120,8 @@ class RemoteEvaluator final : public problem::Evaluator, public WorkerRegistry {
   void StartCalls(const Job& job, const std::vector<std::shared_ptr<Call>>& calls);
   void OnCallDone(const std::shared_ptr<Call>& call, const absl::Status& status);
   // Under mu_; their batches go back to the queue, no worker is blamed.
+  // Marks the calls `which` selects as cancelled by us (blameless) and cancels them.
+  void CancelCallsWhere(const std::function<bool(const Call&)>& which);
   void CancelCalls(uint64_t job_id);  // 0 = every call
   void CancelCallsTo(const std::string& address);
   void CallReleased();  // takes mu_

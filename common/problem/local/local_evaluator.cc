@@ -83,15 +83,13 @@ absl::StatusOr<BatchEvaluation> LocalEvaluator::EvaluateEach(const Eigen::Matrix
   }
 
   std::vector<std::optional<absl::StatusOr<EpisodeOutcome>>> outcomes(tasks.size());
-  const auto run = [&](int worker, int64_t k) {
+  const std::function<void(int, int64_t)> run = [&](int worker, int64_t k) {
     const Task& task = tasks[static_cast<size_t>(k)];
     outcomes[static_cast<size_t>(k)] =
         RunEpisode(policies[static_cast<size_t>(task.row)], *envs_[static_cast<size_t>(worker)],
                    seeds_per_row[static_cast<size_t>(task.row)][task.seed], spec_.stochastic_actions);
   };
-  if (!abandon) {
-    pool_.ParallelFor(static_cast<int64_t>(tasks.size()), run);
-  } else if (!pool_.ParallelFor(static_cast<int64_t>(tasks.size()), run, abandon, kAbandonPoll)) {
+  if (!pool_.ParallelFor(static_cast<int64_t>(tasks.size()), run, abandon, kAbandonPoll)) {
     int64_t ran = 0;
     for (const auto& outcome : outcomes) ran += outcome.has_value() ? 1 : 0;
     return absl::CancelledError(

@@ -22,12 +22,7 @@ ThreadPool::~ThreadPool() {
 }
 
 void ThreadPool::ParallelFor(int64_t count, const std::function<void(int, int64_t)>& task) {
-  if (count <= 0) return;
-  Loop loop{.task = &task, .count = count, .next = 0, .finished = 0};
-  std::unique_lock<std::mutex> lock(mutex_);
-  loops_.push_back(&loop);
-  work_ready_.notify_all();
-  loop_done_.wait(lock, [&] { return loop.finished == loop.count; });
+  ParallelFor(count, task, nullptr, {});
 }
 
 bool ThreadPool::ParallelFor(int64_t count, const std::function<void(int, int64_t)>& task,
@@ -37,7 +32,12 @@ bool ThreadPool::ParallelFor(int64_t count, const std::function<void(int, int64_
   std::unique_lock<std::mutex> lock(mutex_);
   loops_.push_back(&loop);
   work_ready_.notify_all();
-  while (!loop_done_.wait_for(lock, poll, [&] { return loop.finished == loop.count; })) {
+  const auto finished = [&] { return loop.finished == loop.count; };
+  if (!abandon) {
+    loop_done_.wait(lock, finished);
+    return true;
+  }
+  while (!loop_done_.wait_for(lock, poll, finished)) {
     lock.unlock();
     const bool give_up = abandon();
     lock.lock();
@@ -45,7 +45,7 @@ bool ThreadPool::ParallelFor(int64_t count, const std::function<void(int, int64_
     // Hand out nothing more: the loop ends with the indices already taken.
     std::erase(loops_, &loop);
     loop.count = loop.next;
-    loop_done_.wait(lock, [&] { return loop.finished == loop.count; });
+    loop_done_.wait(lock, finished);
     return false;
   }
   return true;

@@ -40,10 +40,10 @@ class ThreadPool {
   void ParallelFor(int64_t count, const std::function<void(int worker, int64_t index)>& task);
 
   // The same, for a caller that may give up: while it waits it asks
-  // `abandon` every `poll` (on its own thread, so `abandon` may use what is
-  // only safe there); once that says true, indices not yet handed out are
-  // never run, and it returns, false, when the ones already running have
-  // returned. True when every index ran.
+  // `abandon` (if given) every `poll` (on its own thread, so `abandon` may
+  // use what is only safe there); once that says true, indices not yet
+  // handed out are never run, and it returns, false, when the ones already
+  // running have returned. True when every index ran.
   bool ParallelFor(int64_t count, const std::function<void(int worker, int64_t index)>& task,
                    const std::function<bool()>& abandon, std::chrono::milliseconds poll);
 
