@@ -304,9 +304,8 @@ std::vector<std::shared_ptr<RemoteEvaluator::Call>> RemoteEvaluator::Dispatch(Jo
       if (call->batch.duplicate) {
         ++stats_.duplicate_batches;
         if (call->batch.of_queued) {
-          // Routine at the end of a generation: debug, not info.
-          spdlog::debug("{} waiting behind others; a copy goes to idle {}",
-                        Counted(static_cast<int64_t>(call->batch.rows.size()), "candidate"), worker.address);
+          spdlog::info("batch {} ({}) waits behind others; a copy goes to idle {}", call->batch.id,
+                       Counted(static_cast<int64_t>(call->batch.rows.size()), "candidate"), worker.address);
         } else {
           spdlog::info("batch {} ({}) is late; a copy goes to {}", call->batch.id,
                        Counted(static_cast<int64_t>(call->batch.rows.size()), "candidate"), worker.address);

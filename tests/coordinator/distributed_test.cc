@@ -205,8 +205,11 @@ TEST_F(DistributedTest, AWorkerKilledAndAnotherFrozenMidGenerationChangeNothing)
   const std::string log = coordinator.err();
   EXPECT_NE(log.find("worker " + Address(2) + " failed"), std::string::npos) << log;
   EXPECT_NE(log.find("to other workers"), std::string::npos) << log;
+  // Timed out, copied as late, or copied while it waited behind the frozen
+  // worker's running batch (the original is then cancelled, blamelessly).
   EXPECT_TRUE(log.find("worker " + Address(3) + " failed") != std::string::npos ||
-              log.find("is late; a copy goes to") != std::string::npos)
+              log.find("is late; a copy goes to") != std::string::npos ||
+              log.find("waits behind others; a copy goes to idle") != std::string::npos)
       << "the frozen worker's batch was neither timed out nor copied:\n"
       << log;
 }
