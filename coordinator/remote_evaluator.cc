@@ -428,6 +428,12 @@ void RemoteEvaluator::OnCallDone(const std::shared_ptr<Call>& call, const absl::
         spdlog::warn("batch {} ({}) on {} failed ({}); {} to other workers", call->batch.id,
                      Counted(rows, "candidate"), call->address, reason,
                      requeued == 1 ? "its candidate goes" : absl::StrCat("its ", requeued, " candidates go"));
+      } else if (!call->cancelled) {
+        // Every row is answered or on another worker (a copy for an idle
+        // worker or a straggler's): nothing to resend, but the failure is
+        // still the worker's and users read the log for it.
+        spdlog::warn("batch {} ({}) on {} failed ({}); copies on other workers cover it", call->batch.id,
+                     Counted(rows, "candidate"), call->address, reason);
       }
     }
   }

@@ -261,17 +261,20 @@ class SoakTest : public neuroaction::testing::BinaryTest {
     }
     EXPECT_EQ(checked, runs / 2 * 2) << "run directories of the suite";
 
-    // The faults did reach the runs: batches failed and went to other
-    // workers, at their deadline (frozen, cut off) or at once (gone).
+    // The faults did reach the runs: batches failed, at their deadline
+    // (frozen, cut off) or at once (gone), and went to other workers unless
+    // copies there (for an idle worker, or a straggler's) already held them.
+    int failed = 0;
     int resent = 0;
     int late = 0;
     std::istringstream lines(log);
     for (std::string line; std::getline(lines, line);) {
-      if (line.find("to other workers") == std::string::npos) continue;
-      ++resent;
+      if (line.find("batch ") == std::string::npos || line.find(" failed (") == std::string::npos) continue;
+      ++failed;
+      if (line.find("to other workers") != std::string::npos) ++resent;
       if (line.find("DEADLINE_EXCEEDED") != std::string::npos) ++late;
     }
-    EXPECT_GT(resent, 0) << "no batch failed; the faults missed the runs:\n" << log;
+    EXPECT_GT(failed, 0) << "no batch failed; the faults missed the runs:\n" << log;
 
     // Memory: the median of the last quarter's samples against the first's.
     std::vector<int64_t> first;
@@ -290,7 +293,8 @@ class SoakTest : public neuroaction::testing::BinaryTest {
     figures << "soak: " << checked << " runs in " << wall << " s on " << kWorkers << " workers (seed " << seed
             << "), faults:";
     for (Fault kind : kinds) figures << " " << kFaultNames[kind] << " " << faults_[kind];
-    figures << "; batches re-sent " << resent << " (" << late << " at their deadline); VmRSS median first quarter " << first_kb
+    figures << "; batches failed " << failed << " (" << late << " at their deadline), re-sent " << resent
+            << "; VmRSS median first quarter " << first_kb
             << " kB, last quarter " << last_kb << " kB, peak " << peak_kb << " kB (" << resident.size()
             << " samples)";
     std::cout << figures.str() << std::endl;
