@@ -18,6 +18,11 @@ if [ "${1:-}" = "--sanitize" ]; then
 fi
 
 bash deploy/install-deps.sh
+# Ninja (install-deps) for new build trees, here and in the TSan and fuzz
+# stages: it starts a target's compiles before the libraries it links are
+# built, which Makefiles do not (docs/benchmarks.md "CI time"). A build tree
+# made earlier keeps its generator; CMAKE_GENERATOR from the caller wins.
+export CMAKE_GENERATOR="${CMAKE_GENERATOR:-Ninja}"
 cmake -S . -B "$build_dir" "${cmake_args[@]}"
 cmake --build "$build_dir" -j"$(nproc)"
 ctest --test-dir "$build_dir" --output-on-failure -j"$(nproc)" --timeout 900
