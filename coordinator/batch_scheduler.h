@@ -35,10 +35,9 @@
 
 #include "Eigen/Core"
 #include "common/problem/episode_outcome.h"
+#include "coordinator/clock.h"
 
 namespace neuroaction::coordinator {
-
-using Clock = std::chrono::steady_clock;
 
 struct SchedulerOptions {
   // A worker's batch is ceil(pending x its threads / (guided_factor x all

@@ -21,12 +21,6 @@
 namespace neuroaction::coordinator {
 namespace {
 
-double Seconds(Clock::duration duration) { return std::chrono::duration<double>(duration).count(); }
-
-Clock::duration FromSeconds(double seconds) {
-  return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
-}
-
 // How often a waiting Evaluate says again that it is waiting, and after how
 // long it says so first.
 constexpr double kWaitingLogSeconds = 10;

@@ -13,12 +13,6 @@ namespace {
 
 constexpr double kSmoothing = 0.3;  // weight of the newest batch in seconds_per_episode
 
-double Seconds(Clock::duration duration) { return std::chrono::duration<double>(duration).count(); }
-
-Clock::duration FromSeconds(double seconds) {
-  return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
-}
-
 const char* OriginName(WorkerOrigin origin) {
   switch (origin) {
     case WorkerOrigin::kStatic:

@@ -22,11 +22,10 @@
 #include <utility>
 #include <vector>
 
+#include "coordinator/clock.h"
 #include "proto/v1/coordinator.pb.h"
 
 namespace neuroaction::coordinator {
-
-using Clock = std::chrono::steady_clock;
 
 // Where a worker's address came from (a worker may have several).
 enum class WorkerOrigin : unsigned { kStatic = 1, kDns = 2, kRegistered = 4 };
