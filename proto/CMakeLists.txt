@@ -24,6 +24,8 @@ file(MAKE_DIRECTORY ${PROTO_OUT}/proto)
 
 add_library(neuroaction_proto_messages ${NEUROACTION_MESSAGE_PROTOS} ${NEUROACTION_SERVICE_PROTOS})
 target_link_libraries(neuroaction_proto_messages PUBLIC protobuf::libprotobuf)
+# protoc's output is written to be compiled file by file (CMakeLists.txt, unity builds).
+set_property(TARGET neuroaction_proto_messages PROPERTY UNITY_BUILD OFF)
 target_include_directories(neuroaction_proto_messages PUBLIC ${PROTO_OUT} ${PROTO_OUT}/proto)
 protobuf_generate(TARGET neuroaction_proto_messages LANGUAGE cpp
   PROTOC_OUT_DIR ${PROTO_OUT}/proto)
@@ -31,6 +33,7 @@ protobuf_generate(TARGET neuroaction_proto_messages LANGUAGE cpp
 if(NEUROACTION_SERVICE_PROTOS)
   add_library(neuroaction_proto_services ${NEUROACTION_SERVICE_PROTOS})
   target_link_libraries(neuroaction_proto_services PUBLIC neuroaction_proto_messages gRPC::grpc++)
+  set_property(TARGET neuroaction_proto_services PROPERTY UNITY_BUILD OFF)
   get_target_property(GRPC_CPP_PLUGIN gRPC::grpc_cpp_plugin LOCATION)
   protobuf_generate(TARGET neuroaction_proto_services LANGUAGE grpc
     GENERATE_EXTENSIONS .grpc.pb.h .grpc.pb.cc

@@ -7,6 +7,9 @@ target_link_libraries(neuroaction_highway PUBLIC neuroaction_random Eigen3::Eige
 # np.power(x, 2) in highway-env's IDM is libm's pow; keep g++ from turning
 # std::pow(x, 2.0) into x * x (see idm.cc).
 set_source_files_properties(idm.cc numerics.cc PROPERTIES COMPILE_OPTIONS "-fno-builtin-pow")
+# One file per translation unit, as the instruction counts of
+# docs/benchmarks.md were measured (and the flag above stays per file).
+set_property(TARGET neuroaction_highway PROPERTY UNITY_BUILD OFF)
 
 # glibc exports pow's kernel without the errno wrapper as a compatibility
 # symbol; use it only if it links here and returns what pow returns (see

@@ -13,6 +13,9 @@ add_executable(neuroaction
   select_command.cc
   drive_command.cc
 )
+# Each command's file keeps its own usage text and error helpers (kUsage,
+# UsageError, Fail) in an anonymous namespace: compiled one file at a time.
+set_property(TARGET neuroaction PROPERTY UNITY_BUILD OFF)
 neuroaction_strict(neuroaction)
 # The simulator link-time optimised (common/highway/CMakeLists.txt).
 set_property(TARGET neuroaction PROPERTY NEUROACTION_LTO ON)
