@@ -33,20 +33,45 @@ cmake --build "$build_dir" -j"$(nproc)" --target "${targets[@]}"
 
 artifacts="$build_dir/fuzz-artifacts"
 mkdir -p "$artifacts"
-for target in "${targets[@]}"; do
+
+# One target's bounded run; its output goes to its log, its status is the run's.
+fuzz_one() {
+  local target="$1"
   # New inputs go to a scratch corpus; the seeds in the repository stay as they are.
+  local scratch
   scratch="$(mktemp -d)"
-  echo "fuzz: $target for ${seconds} s"
-  if ! "$build_dir/bin/$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=16384 \
+  local status=0
+  "$build_dir/bin/$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=16384 \
       -print_final_stats=1 -artifact_prefix="$artifacts/$target-" "$scratch" "tests/fuzz/corpus/$target" \
-      > "$artifacts/$target.log" 2>&1; then
-    tail -n 60 "$artifacts/$target.log"
-    rm -rf "$scratch"
-    echo "fuzz: $target FAILED; the input is in $artifacts/ (log: $artifacts/$target.log)" >&2
-    exit 1
-  fi
-  grep -E '^stat::number_of_executed_units|^stat::peak_rss_mb' "$artifacts/$target.log" | tr '\n' ' '
-  echo
+      > "$artifacts/$target.log" 2>&1 || status=$?
   rm -rf "$scratch"
+  return "$status"
+}
+
+# As many targets at a time as there are cores (each fuzzer is one process,
+# one thread): the stage's wall time is the sum over rounds, not targets.
+parallel="$(nproc)"
+for ((first = 0; first < ${#targets[@]}; first += parallel)); do
+  round=("${targets[@]:first:parallel}")
+  pids=()
+  for target in "${round[@]}"; do
+    echo "fuzz: $target for ${seconds} s"
+    fuzz_one "$target" &
+    pids+=("$!")
+  done
+  failed=()
+  for i in "${!round[@]}"; do
+    if ! wait "${pids[$i]}"; then failed+=("${round[$i]}"); fi
+  done
+  for target in "${round[@]}"; do
+    printf '%s: ' "$target"
+    grep -E '^stat::number_of_executed_units|^stat::peak_rss_mb' "$artifacts/$target.log" | tr '\n' ' '
+    echo
+  done
+  for target in "${failed[@]}"; do
+    tail -n 60 "$artifacts/$target.log"
+    echo "fuzz: $target FAILED; the input is in $artifacts/ (log: $artifacts/$target.log)" >&2
+  done
+  if [ ${#failed[@]} -gt 0 ]; then exit 1; fi
 done
-echo "fuzz: ${#targets[@]} targets, ${seconds} s each, no crash"
+echo "fuzz: ${#targets[@]} targets, ${seconds} s each, $parallel at a time, no crash"
