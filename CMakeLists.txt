@@ -23,8 +23,9 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 # Unity builds: CMake joins up to 8 sources of a target into one translation
 # unit. Our libraries' sources share heavy headers (nlohmann's json, abseil,
 # protobuf, gRPC) whose parsing and template instantiation was most of each
-# file's compile time: joined, neuroaction_coordinator's 14 files took a
-# quarter of their CPU (docs/benchmarks.md "CI time"). Not for the simulator
+# file's compile time: joined, our libraries compile in about two thirds of
+# the time, neuroaction_coordinator's 14 files in 45 % of it
+# (docs/benchmarks.md "CI time"). Not for the simulator
 # (per-file flags, measured as compiled; common/highway/CMakeLists.txt) or
 # the generated protobuf code (proto/CMakeLists.txt). -DCMAKE_UNITY_BUILD=OFF
 # rebuilds only the file you touched, for incremental work.
