@@ -418,16 +418,16 @@ void RemoteEvaluator::OnCallDone(const std::shared_ptr<Call>& call, const absl::
     if (!blameless) ++stats_.failed_batches;
     if (job != nullptr) {
       const int64_t requeued = job->scheduler.Fail(call->batch.id);
-      if (!call->cancelled && requeued > 0) {
-        spdlog::warn("batch {} ({}) on {} failed ({}); {} to other workers", call->batch.id,
-                     Counted(rows, "candidate"), call->address, reason,
-                     requeued == 1 ? "its candidate goes" : absl::StrCat("its ", requeued, " candidates go"));
-      } else if (!call->cancelled) {
-        // Every row is answered or on another worker (a copy for an idle
-        // worker or a straggler's): nothing to resend, but the failure is
-        // still the worker's and users read the log for it.
-        spdlog::warn("batch {} ({}) on {} failed ({}); copies on other workers cover it", call->batch.id,
-                     Counted(rows, "candidate"), call->address, reason);
+      if (!call->cancelled) {
+        // With nothing requeued every row is answered or on another worker
+        // (a copy for an idle worker or a straggler's); the failure is still
+        // the worker's, and users read the log for it.
+        const std::string next =
+            requeued == 0   ? "copies on other workers cover it"
+            : requeued == 1 ? "its candidate goes to other workers"
+                            : absl::StrCat("its ", requeued, " candidates go to other workers");
+        spdlog::warn("batch {} ({}) on {} failed ({}); {}", call->batch.id, Counted(rows, "candidate"),
+                     call->address, reason, next);
       }
     }
   }
